@@ -45,6 +45,57 @@ def solve_dense(system: System) -> np.ndarray:
     return _unrhs(x, columns)
 
 
+def _uniform_tridiagonal(system: System) -> bool:
+    """True for a block-tridiagonal system of equal blocks (platform + pipe nodes, a chain of bodies)."""
+    sizes = system.block_sizes
+    return system.bandwidth == 1 and len(sizes) >= 2 and all(s == sizes[0] for s in sizes)
+
+
+def solve_block_tridiagonal(system: System) -> np.ndarray:
+    """x [nw, nbeta, N] by the block Thomas algorithm (ROTEC eq. 30) on stacked equal blocks.
+
+    With D_k, L_k = Z_k,k-1, U_k = Z_k,k+1 and G_k = [V_k | y_k] = S_k^-1 [U_k | r_k - L_k y_k-1],
+    S_k = D_k - L_k V_k-1, and back substitution x_k = y_k - V_k x_k+1. The blocks are stacked
+    into [n_blocks, nw, nz, b, b] arrays once, so each block row costs one product L_k G_k-1 and
+    one batched LAPACK solve (no per-row concatenation). Same arithmetic as
+    :func:`solve_block_banded` with p = 1.
+    """
+    nblk = len(system.F)
+    b = system.block_sizes[0]
+    Z = system.Z
+    nw, nz = Z[(0, 0)].shape[:2]
+    nbeta = system.F[0].shape[1]
+    columns = nz == 1  # headings as right-hand-side columns of one factorization
+    ncol = nbeta if columns else 1
+    zero = np.zeros((nw, nz, b, b), complex)
+    # G[k] starts as [U_k | r_k] and is overwritten by S_k^-1 (...) row by row
+    G = np.empty((nblk, nw, nz, b, b + ncol), complex)
+    for k in range(nblk):
+        G[k, ..., :b] = Z.get((k, k + 1), zero)
+        G[k, ..., b:] = np.swapaxes(system.F[k], 1, 2)[:, None] if columns else system.F[k][..., None]
+    for k in range(nblk):
+        S = Z[(k, k)]
+        if k:
+            LG = Z[(k, k - 1)] @ G[k - 1] if (k, k - 1) in Z else None
+            if LG is not None:
+                S = S - LG[..., :b]
+                G[k, ..., b:] -= LG[..., b:]
+        try:
+            G[k] = np.linalg.solve(S, G[k])
+        except np.linalg.LinAlgError as exc:
+            raise ComputationError(f"singular pivot block {system.block_groups[k]} in the block LU ({exc})") from exc
+    out = np.empty((nw, nbeta, nblk, b), complex)
+    xk = G[-1, ..., b:]
+    for k in range(nblk - 1, -1, -1):
+        if k < nblk - 1:
+            xk = G[k, ..., b:] - G[k, ..., :b] @ xk
+        out[:, :, k] = np.swapaxes(xk[:, 0], 1, 2) if columns else xk[..., 0]
+    out = out.reshape(nw, nbeta, nblk * b)
+    if not np.all(np.isfinite(out)):
+        raise ComputationError("the block LU produced non-finite values (a singular or badly scaled system)")
+    return out
+
+
 def solve_block_banded(system: System) -> np.ndarray:
     """x [nw, nbeta, N] by batched block LU of a block-banded system (bandwidth = system.bandwidth).
 
@@ -171,7 +222,7 @@ def solve_system(system: System, method: Method = "auto", check: bool = True) ->
         # the block LU pivots only inside blocks: a singular or near-singular pivot block (possible
         # in a system that is itself regular) falls back to the dense LU
         try:
-            x = solve_block_banded(system)
+            x = solve_block_tridiagonal(system) if _uniform_tridiagonal(system) else solve_block_banded(system)
             bad = check and residual(system, x) > RESIDUAL_LIMIT
         except ComputationError:
             bad = True
