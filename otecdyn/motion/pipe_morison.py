@@ -32,7 +32,7 @@ from __future__ import annotations
 import numpy as np
 
 from otecdyn.structure.pipe import PipeModel, element_local_transform
-from otecdyn.waves.kinematics import acceleration, velocity
+from otecdyn.waves.kinematics import elevation, velocity
 
 REGULAR_FACTOR = 8.0 / (3.0 * np.pi)
 """Paulling eq. (3): C_L = (8 / 3 pi) w a C_D (w a the velocity amplitude)."""
@@ -60,6 +60,11 @@ def inertia_loads(model: PipeModel, omega: np.ndarray, wave_direction: np.ndarra
     q(s) = rho (1 + C_a) (pi D_o^2 / 4) a_h(s), a_h the horizontal incident acceleration at the
     pipe axis, integrated with 4-point Gauss-Legendre quadrature on each element.
 
+    The pipe is vertical at (x, y), so a_h = i w H(w, z) (cos beta, sin beta) E(w, beta) with
+    H = w Z_s'(z) the horizontal velocity amplitude (deep: w e^{kz}) and E = e^{-ik(x cos beta +
+    y sin beta)} (:mod:`otecdyn.waves.kinematics`): the depth integrals depend on frequency only
+    and are done once for all headings, in real arithmetic.
+
     Returns
     -------
     nodal, fixed_end
@@ -73,26 +78,34 @@ def inertia_loads(model: PipeModel, omega: np.ndarray, wave_direction: np.ndarra
     s1 = model.s[model.element_link]
     s_g = s1[:, None] + _GAUSS_XI[None, :] * l[:, None]          # (n_el, ng)
     z_g = model.z[0] + model.s[0] - s_g
-    acc = acceleration(omega, beta, model.x, model.y, z_g, depth, g)[..., :2]  # [nw, nb, n_el, ng, 2]
+    # horizontal velocity amplitude along the axis for a wave along +x at the origin: H(w, z), real
+    h = velocity(omega, np.zeros(1), 0.0, 0.0, z_g, depth, g)[:, 0, ..., 0].real  # [nw, n_el, ng]
     coef = model.water_density * (1 + p.added_mass_coefficient) * np.pi / 4 * p.outer_diameter**2
-    q = coef[:, None, None] * acc                                  # per length, global x, y
     n = hermite(_GAUSS_XI, l)                                      # (n_el, ng, 4)
-    wq = (_GAUSS_W[None, :] * l[:, None])[..., None] * n           # (n_el, ng, 4)
-    iy = np.einsum("...egc,egk->...ek", q[..., 1:2], wq)          # q_y against (N1..N4)
-    ix = np.einsum("...egc,egk->...ek", q[..., 0:1], wq)
-    f_loc = np.zeros(iy.shape[:-1] + (12,), complex)
-    # x-y local plane: (v, theta_z) = global (y, roll); x-z local plane: (w, theta_y) = global (x, pitch),
-    # theta_y = -dw/dx so the moments change sign.
-    f_loc[..., [1, 5, 7, 11]] = iy
-    f_loc[..., [2, 8]] = ix[..., [0, 2]]
-    f_loc[..., [4, 10]] = -ix[..., [1, 3]]
-    t = element_local_transform()
-    f_glob = f_loc @ t  # T^t f for each row vector
-    nodal = np.zeros(f_glob.shape[:-2] + (model.n_nodes, 6), complex)
-    nodal[..., model.element_link, :] += f_glob[..., :6]
+    wq = (coef[:, None] * _GAUSS_W[None, :] * l[:, None])[..., None] * n  # (n_el, ng, 4)
+    shape_int = np.einsum("weg,egk->wek", h, wq)                  # [nw, n_el, 4] real
+    # unit loads along global x and along global y, in element local axes:
+    # x-y local plane: (v, theta_z) = global (y, roll); x-z local plane: (w, theta_y) = global (x,
+    # pitch), theta_y = -dw/dx so the moments change sign.
+    unit = np.zeros((2,) + shape_int.shape[:-1] + (12,))
+    unit[0][..., [2, 8]] = shape_int[..., [0, 2]]
+    unit[0][..., [4, 10]] = -shape_int[..., [1, 3]]
+    unit[1][..., [1, 5, 7, 11]] = shape_int
+    glob = unit @ element_local_transform()                        # T^t f for each row vector
+    unit_nodal = np.zeros((2, omega.size, model.n_nodes, 6))
+    unit_nodal[:, :, model.element_link, :] += glob[..., :6]
     # np.add.at is needed only if two elements share a top node (never: elements are consecutive).
-    nodal[..., model.element_link + 1, :] += f_glob[..., 6:]
-    return nodal, f_loc
+    unit_nodal[:, :, model.element_link + 1, :] += glob[..., 6:]
+    # a_h per unit H: i w (cos beta, sin beta) E, [nw, nbeta] each
+    e = elevation(omega, beta, model.x, model.y, depth, g)
+    ax = 1j * np.abs(omega)[:, None] * np.cos(beta)[None, :] * e
+    ay = 1j * np.abs(omega)[:, None] * np.sin(beta)[None, :] * e
+
+    def combine(u: np.ndarray) -> np.ndarray:
+        """ax u_x + ay u_y with u [2, nw, m, c] -> [nw, nbeta, m, c] complex."""
+        return ax[:, :, None, None] * u[0][:, None] + ay[:, :, None, None] * u[1][:, None]
+
+    return combine(unit_nodal), combine(unit)
 
 
 def node_fluid_velocity(model: PipeModel, omega: np.ndarray, wave_direction: np.ndarray, depth: float = np.inf,
