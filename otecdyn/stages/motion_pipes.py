@@ -421,8 +421,14 @@ def coupled_matrices(comp: PipeComponent, att: PipeAttachment, body, omega: np.n
 
 def _modes(k, m, t, count):
     """Natural modes of K, M under x = T q (exact constraints), shapes back in x."""
-    w, q = natural_modes(t.T @ k @ t, t.T @ m @ t, count=count, min_omega=1e-3)
-    return w, q @ t.T
+    from scipy.sparse import csr_matrix
+
+    ts = csr_matrix(t)  # T is the identity but for a few ties: sparse products, not (6n)^3 dense ones
+    def reduce(a):  # T^t A T = ((T^t A) T)... as T^t (T^t A)^t transposed back
+        return (ts.T @ (ts.T @ a).T).T
+
+    w, q = natural_modes(reduce(k), reduce(m), count=count, min_omega=1e-3)
+    return w, (ts @ q.T).T
 
 
 def _write_modes(w, g, comp, att, count, bodies, omega):
