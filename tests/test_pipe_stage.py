@@ -54,7 +54,8 @@ def solve(deck, omega=None):
     sea = motion_pipes.sea_from_deck(deck, omega, beta)
     it = deck.analysis.iteration
     sol = solve_linearized([body] + comps, omega, beta, sea,
-                           IterationSettings(it.max_iterations, it.tolerance, it.relaxation))
+                           IterationSettings(it.max_iterations, it.tolerance, it.relaxation, it.acceleration,
+                                             it.history))
     return body, comps, sol, omega, beta, sea
 
 
@@ -264,3 +265,17 @@ def test_natural_modes_with_exact_ties_equal_the_penalty_model():
         ref = np.sqrt(np.clip(lam, 0, None))
         ref = ref[ref > 1e-3][:6]
         np.testing.assert_allclose(w, ref, rtol=1e-4)
+
+
+def test_anderson_mixing_reaches_the_drag_fixed_point_of_plain_averaging():
+    """Paulling's averaging (relaxation 0.5, no mixing) and the mixed loop give the same C_L
+    (to the loop tolerance) and the same RMS bending moment; the mixed loop needs fewer passes."""
+    runs = {}
+    for acc in ("none", "anderson"):
+        text = deck_text(**{"tolerance = 1e-3": f"tolerance = 1e-6\nacceleration = \"{acc}\""})
+        deck = parse_deck(text, "rotec_fig7.toml", DECKS)
+        runs[acc] = solve(deck)[2]
+    plain, mixed = runs["none"].states["cwp"], runs["anderson"].states["cwp"]
+    scale = np.abs(plain).max()
+    assert np.max(np.abs(mixed - plain)) < 1e-5 * scale
+    assert runs["anderson"].iterations < runs["none"].iterations

@@ -53,6 +53,11 @@ class Iteration(DeckModel):
     """Relative change of the linearized coefficients below which the iteration stops."""
     relaxation: Annotated[float, Field(gt=0, le=1)] = 0.5
     """Weight of the new estimate; 0.5 is Paulling's average of assumed and computed values."""
+    acceleration: Literal["anderson", "none"] = "anderson"
+    """"anderson": Anderson mixing of the last `history` passes (same fixed point, fewer passes);
+    "none": plain relaxation, Paulling's steps 1-5 as printed."""
+    history: Annotated[int, Field(ge=1, le=20)] = 3
+    """Passes remembered by the Anderson mixing."""
 
 
 class Analysis(DeckModel):

@@ -6,7 +6,7 @@ global axes (surge, sway, heave [m/m]; roll, pitch, yaw [rad/m]). Member quantit
 member's local frame (MACOF eq. 2.14, 2.15): `component` x, y, z are forces [N/m] / displacements
 [m/m] along the local axes, rx, ry, rz moments [N*m/m] / rotations [rad/m] about them. The
 linearization report is in root attributes `linearization_*` (iterations, last relative change,
-history, tolerance, relaxation, sea = regular | random).
+history, tolerance, relaxation, acceleration = anderson | none, sea = regular | random).
 """
 
 from otecdyn.discschema import Variable

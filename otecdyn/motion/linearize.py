@@ -5,6 +5,18 @@ solve, recompute the coefficients from the response level (amplitude per frequen
 regular waves, RMS over the sea state in random seas), relax
 ``state = (1 - r) state_old + r state_new`` (r = 0.5 is Paulling's average of assumed and computed
 values) and repeat until the largest relative change of any coefficient is below the tolerance.
+
+Acceleration (default): Anderson mixing of depth m (Anderson 1965; Walker & Ni 2011, SIAM J.
+Numer. Anal. 49, Alg. AA) over all coefficients, each weighted by its first estimate so that the
+least squares measures relative changes as the stopping test does:
+
+    x_{k+1} = x_k + r g_k - (dX + r dG) gamma,   gamma = argmin || W (g_k - dG gamma) ||
+
+with g = update - state and dX, dG the last m differences of states and of g. A step that would
+flip the sign of a coefficient against the relaxed step (a negative drag or spring coefficient)
+or follows a growing change is replaced by the plain relaxed step and the history restarts, so
+the loop never does worse than plain relaxation for long. The converged answer is the same fixed
+point; only the number of passes changes.
 """
 
 from __future__ import annotations
@@ -28,6 +40,9 @@ class IterationSettings:
     max_iterations: int = 50
     tolerance: float = 1e-3
     relaxation: float = 0.5
+    acceleration: str = "anderson"
+    """"anderson" (mixing of depth `history`) or "none" (plain relaxation, Paulling's steps)."""
+    history: int = 3
 
 
 @dataclass(frozen=True)
@@ -87,6 +102,11 @@ def solve_linearized(components: Sequence[Any], omega: np.ndarray, wave_directio
     wave_direction = np.asarray(wave_direction, float)
     nonlinear = [c for c in components if hasattr(c, "update_state")]
     states = {c.name: np.asarray(c.initial_state(omega, wave_direction, sea)) for c in nonlinear}
+    if settings.acceleration not in ("anderson", "none"):
+        raise ValueError(f"IterationSettings.acceleration must be 'anderson' or 'none', got {settings.acceleration!r}")
+    mixer = None
+    if nonlinear and settings.acceleration == "anderson":
+        mixer = AndersonMixer(settings.history, settings.relaxation)
     history: list[float] = []
     for it in range(1, settings.max_iterations + 1):
         system = assemble(components, omega, wave_direction, states)
@@ -95,13 +115,8 @@ def solve_linearized(components: Sequence[Any], omega: np.ndarray, wave_directio
         if not nonlinear:
             return MotionSolution(x, {}, 1, (), system)
         response = Response(x, sea, omega, wave_direction)
-        change = 0.0
-        new_states = {}
-        for c in nonlinear:
-            est = np.asarray(c.update_state(response, states[c.name]))
-            relaxed = (1.0 - settings.relaxation) * states[c.name] + settings.relaxation * est
-            change = max(change, relative_change(est, states[c.name]))
-            new_states[c.name] = relaxed
+        estimates = {c.name: np.asarray(c.update_state(response, states[c.name])) for c in nonlinear}
+        change = max(relative_change(estimates[n], states[n]) for n in states)
         history.append(change)
         if change < settings.tolerance:
             if method != "dense" and not solution_ok(system, x, method):
@@ -109,10 +124,88 @@ def solve_linearized(components: Sequence[Any], omega: np.ndarray, wave_directio
                 return solve_linearized(components, omega, wave_direction, sea, settings, "dense")
             # The coefficients used for x are the ones that reproduce themselves: keep them.
             return MotionSolution(x, states, it, tuple(history), system)
-        states = new_states
+        if mixer is None:
+            r = settings.relaxation
+            states = {n: (1.0 - r) * states[n] + r * estimates[n] for n in states}
+        else:
+            states = mixer.step(states, estimates, change)
     names = ", ".join(c.name for c in nonlinear)
     raise ConvergenceError(
         f"the linearization of {names} did not converge in {settings.max_iterations} iterations: "
         f"last relative change {history[-1]:.3g} > tolerance {settings.tolerance:g} "
         f"(changes: {', '.join(f'{h:.2g}' for h in history[-5:])}); raise "
         f"[analysis.iteration].max_iterations or lower relaxation (now {settings.relaxation:g})")
+
+
+class AndersonMixer:
+    """Anderson mixing of the linearized coefficients (Walker & Ni 2011, Alg. AA, with damping r).
+
+    The states of all components are flattened into one real vector x (complex states as
+    real and imaginary parts); weights 1 / max(|x|, 1e-6 max|x|) from the first estimate make
+    the least squares relative, like :func:`relative_change`.
+    """
+
+    def __init__(self, depth: int, relaxation: float):
+        self.depth = max(int(depth), 0)
+        self.r = float(relaxation)
+        self.weight: np.ndarray | None = None
+        self.x_prev: np.ndarray | None = None
+        self.g_prev: np.ndarray | None = None
+        self.change_prev = np.inf
+        self.dx: list[np.ndarray] = []
+        self.dg: list[np.ndarray] = []
+
+    @staticmethod
+    def _flat(states: dict[str, np.ndarray]) -> np.ndarray:
+        parts = []
+        for v in states.values():
+            v = np.asarray(v)
+            parts.append(np.concatenate([v.real.ravel(), v.imag.ravel()]) if np.iscomplexobj(v)
+                         else v.astype(float).ravel())
+        return np.concatenate(parts)
+
+    @staticmethod
+    def _unflat(vec: np.ndarray, like: dict[str, np.ndarray]) -> dict[str, np.ndarray]:
+        out, i = {}, 0
+        for n, v in like.items():
+            v = np.asarray(v)
+            size = v.size
+            if np.iscomplexobj(v):
+                out[n] = (vec[i:i + size] + 1j * vec[i + size:i + 2 * size]).reshape(v.shape)
+                i += 2 * size
+            else:
+                out[n] = vec[i:i + size].reshape(v.shape)
+                i += size
+        return out
+
+    def restart(self) -> None:
+        self.dx.clear()
+        self.dg.clear()
+
+    def step(self, states: dict[str, np.ndarray], estimates: dict[str, np.ndarray],
+             change: float) -> dict[str, np.ndarray]:
+        """The next states from the current ones and their updates (`change`: this pass's relative change)."""
+        x = self._flat(states)
+        g = self._flat(estimates) - x
+        if self.weight is None:
+            scale = np.maximum(np.abs(x), np.abs(x + g))
+            self.weight = 1.0 / np.maximum(scale, 1e-6 * max(float(scale.max(initial=0.0)), 1e-300))
+        if self.x_prev is not None:
+            self.dx.append(x - self.x_prev)
+            self.dg.append(g - self.g_prev)
+            del self.dx[:-self.depth or len(self.dx)], self.dg[:-self.depth or len(self.dg)]
+        if change > self.change_prev:  # the mixing made things worse: start again from plain relaxation
+            self.restart()
+        self.x_prev, self.g_prev, self.change_prev = x, g, change
+        plain = x + self.r * g
+        new = plain
+        if self.dg:
+            dG = np.stack(self.dg, axis=1)
+            dX = np.stack(self.dx, axis=1)
+            gamma = np.linalg.lstsq(self.weight[:, None] * dG, self.weight * g, rcond=1e-10)[0]
+            new = plain - (dX + self.r * dG) @ gamma
+            new = np.where(plain == 0.0, 0.0, new)
+            if not np.all(np.isfinite(new)) or np.any(new * plain < 0.0):
+                self.restart()
+                new = plain
+        return self._unflat(new, states)

@@ -275,7 +275,7 @@ def run(deck, ctx) -> Path:
     else:
         sea = _sea(deck, omega, beta)
     it = deck.analysis.iteration
-    settings = IterationSettings(it.max_iterations, it.tolerance, it.relaxation)
+    settings = IterationSettings(it.max_iterations, it.tolerance, it.relaxation, it.acceleration, it.history)
     ctx.say(f"motion: {len(comps)} components, {omega.size} frequencies x {beta.size} headings")
     solution = solve_linearized(comps, omega, beta, sea, settings)
     for name, x in solution.x.items():
@@ -370,4 +370,5 @@ def write_results(w, omega, beta, bodies, members, solution, sea, settings) -> N
     w.attrs("/", linearization_iterations=int(solution.iterations), linearization_converged=True,
             linearization_last_change=float(hist[-1]), linearization_history=hist,
             linearization_tolerance=settings.tolerance, linearization_relaxation=settings.relaxation,
+            linearization_acceleration=settings.acceleration,
             linearization_sea=sea.kind)

@@ -1,0 +1,84 @@
+"""Anderson mixing in the linearization loop (otecdyn.motion.linearize.AndersonMixer).
+
+References: D.G. Anderson (1965), J. ACM 12, 547; H.F. Walker & P. Ni (2011), "Anderson
+acceleration for fixed-point iterations", SIAM J. Numer. Anal. 49, 1715-1735: for a linear
+fixed-point map x = A x + b of dimension n, Anderson mixing with full history is essentially
+GMRES and reaches the fixed point in at most n + 1 steps (their Theorem 2.2, exact arithmetic).
+The loop with and without mixing must find the same fixed point.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from otecdyn.errors import ConvergenceError
+from otecdyn.motion import IrregularSea, IterationSettings, solve_linearized
+from otecdyn.motion.linearize import AndersonMixer
+
+from test_motion_solver import CubicSpringSDOF
+
+
+def test_linear_fixed_point_is_reached_in_n_plus_one_steps():
+    rng = np.random.default_rng(7)
+    n = 4
+    a = 0.3 * rng.normal(size=(n, n))
+    b = rng.uniform(1.0, 2.0, n)
+    exact = np.linalg.solve(np.eye(n) - a, b)
+    mixer = AndersonMixer(depth=n, relaxation=1.0)
+    x = {"s": np.ones(n)}
+    for _ in range(n + 1):
+        est = {"s": a @ x["s"] + b}
+        x = mixer.step(x, est, change=0.0)  # change 0: no restarts, pure mixing
+    np.testing.assert_allclose(x["s"], exact, rtol=1e-9)
+    # plain relaxation is nowhere near after the same number of steps (a real test of the mixing)
+    y = np.ones(n)
+    for _ in range(n + 1):
+        y = a @ y + b
+    assert np.max(np.abs(y - exact) / np.abs(exact)) > 1e-4
+
+
+def test_extrapolation_that_flips_a_sign_falls_back_to_the_relaxed_step():
+    # a map with slope near one: the secant step would overshoot to x = -24
+    mixer = AndersonMixer(depth=2, relaxation=1.0)
+    x1 = mixer.step({"s": np.array([1.0])}, {"s": np.array([0.5])}, change=0.5)
+    np.testing.assert_allclose(x1["s"], [0.5])  # first step: relaxed
+    x2 = mixer.step(x1, {"s": np.array([0.01])}, change=0.49)
+    np.testing.assert_allclose(x2["s"], [0.01])  # the relaxed step, not the extrapolation
+    assert not mixer.dg  # and the history was restarted
+
+
+def test_complex_states_are_mixed_as_real_and_imaginary_parts():
+    mixer = AndersonMixer(depth=1, relaxation=1.0)
+    z = {"c": np.array([1.0 + 1.0j, 2.0 - 0.5j])}
+    back = mixer._unflat(mixer._flat(z), z)
+    np.testing.assert_array_equal(back["c"], z["c"])
+
+
+def _cubic_spring_sea(relaxation, acceleration):
+    omega = np.linspace(0.2, 0.6, 5)
+    weights = np.full((5, 1), 0.3)
+    return solve_linearized([CubicSpringSDOF(k3=2.0)], omega, np.zeros(1), IrregularSea(weights),
+                            IterationSettings(max_iterations=200, tolerance=1e-11, relaxation=relaxation,
+                                              acceleration=acceleration))
+
+
+@pytest.mark.parametrize("relaxation", [0.3, 0.5, 0.8])
+def test_mixing_finds_the_same_fixed_point_as_plain_relaxation(relaxation):
+    plain, mixed = _cubic_spring_sea(relaxation, "none"), _cubic_spring_sea(relaxation, "anderson")
+    np.testing.assert_allclose(mixed.states["s"], plain.states["s"], rtol=1e-9)
+    assert mixed.iterations <= plain.iterations
+
+
+def test_mixing_converges_where_undamped_iteration_cycles():
+    # k = 1 + 2 sigma^2 with relaxation 1: the plain iteration settles into a two-cycle
+    with pytest.raises(ConvergenceError):
+        _cubic_spring_sea(1.0, "none")
+    np.testing.assert_allclose(_cubic_spring_sea(1.0, "anderson").states["s"],
+                               _cubic_spring_sea(0.5, "none").states["s"], rtol=1e-9)
+
+
+def test_unknown_acceleration_is_refused():
+    with pytest.raises(ValueError, match="acceleration"):
+        solve_linearized([CubicSpringSDOF()], np.array([0.5]), np.zeros(1), IrregularSea(np.ones((1, 1))),
+                         IterationSettings(acceleration="aitken"))
