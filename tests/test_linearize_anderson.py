@@ -1,9 +1,11 @@
 """Anderson mixing in the linearization loop (otecdyn.motion.linearize.AndersonMixer).
 
-References: D.G. Anderson (1965), J. ACM 12, 547; H.F. Walker & P. Ni (2011), "Anderson
-acceleration for fixed-point iterations", SIAM J. Numer. Anal. 49, 1715-1735: for a linear
-fixed-point map x = A x + b of dimension n, Anderson mixing with full history is essentially
-GMRES and reaches the fixed point in at most n + 1 steps (their Theorem 2.2, exact arithmetic).
+References: D.G. Anderson (1965), J. ACM 12, 547 (the method); F.A. Potra & H. Engler (2013),
+"A characterization of the behavior of the Anderson acceleration on linear problems", Linear
+Algebra Appl. (arXiv:1102.0796), abstract: on a linear problem, Anderson acceleration that does
+not stagnate up to the grade n of the initial residual reaches the exact solution, and is
+essentially equivalent to GMRES up to there. So a linear fixed-point map x = A x + b of
+dimension n, mixed with full history, is solved after n + 1 evaluations.
 The loop with and without mixing must find the same fixed point.
 """
 

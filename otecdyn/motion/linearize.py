@@ -6,9 +6,9 @@ regular waves, RMS over the sea state in random seas), relax
 ``state = (1 - r) state_old + r state_new`` (r = 0.5 is Paulling's average of assumed and computed
 values) and repeat until the largest relative change of any coefficient is below the tolerance.
 
-Acceleration (default): Anderson mixing of depth m (Anderson 1965; Walker & Ni 2011, SIAM J.
-Numer. Anal. 49, Alg. AA) over all coefficients, each weighted by its first estimate so that the
-least squares measures relative changes as the stopping test does:
+Acceleration (default): Anderson mixing of depth m (D.G. Anderson 1965, J. ACM 12; on linear
+maps it is essentially GMRES, Potra & Engler 2013) over all coefficients, each weighted by its
+first estimate so that the least squares measures relative changes as the stopping test does:
 
     x_{k+1} = x_k + r g_k - (dX + r dG) gamma,   gamma = argmin || W (g_k - dG gamma) ||
 
@@ -138,7 +138,7 @@ def solve_linearized(components: Sequence[Any], omega: np.ndarray, wave_directio
 
 
 class AndersonMixer:
-    """Anderson mixing of the linearized coefficients (Walker & Ni 2011, Alg. AA, with damping r).
+    """Anderson mixing of the linearized coefficients (Anderson 1965; damped by the relaxation r).
 
     The states of all components are flattened into one real vector x (complex states as
     real and imaginary parts); weights 1 / max(|x|, 1e-6 max|x|) from the first estimate make
