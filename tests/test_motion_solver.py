@@ -97,6 +97,56 @@ def test_stacked_block_thomas_equals_dense_reference(heading_dependent):
     np.testing.assert_allclose(solve_block_banded(system), ref, rtol=1e-10, atol=1e-12)
 
 
+@pytest.mark.parametrize("heading_dependent", [False, True])
+def test_lapack_banded_solve_equals_dense_reference(heading_dependent):
+    """Random chain with sparse blocks: renumbered band, zgbsv per frequency (and heading)."""
+    from otecdyn.motion.solve import band_layout, solve_banded
+
+    rng = np.random.default_rng(8)
+    comps, full, rhs = random_chain(rng, [6] * 12, [(k, k + 1) for k in range(11)], heading_dependent)
+    system = assemble(comps, np.linspace(0.1, 1, NW), np.zeros(NB))
+    layout = band_layout(system)
+    assert layout.kl == layout.ku == 11  # dense 6x6 blocks in a chain: the node-order band
+    np.testing.assert_allclose(solve_banded(system, layout), reference(full, rhs), rtol=1e-10, atol=1e-12)
+    x = solve_system(system, "banded")
+    np.testing.assert_allclose(np.concatenate([x[f"n{k}"] for k in range(12)], axis=-1), reference(full, rhs),
+                               rtol=1e-10, atol=1e-12)
+
+
+def test_renumbering_separates_uncoupled_dof_sets():
+    """Two interleaved chains (even and odd DOFs never coupled, blocks of 4): in node order the
+    half-bandwidth is 6; each set alone is a chain of 2-DOF blocks, half-bandwidth 3 at most,
+    and reverse Cuthill-McKee must find that (exact answer kept)."""
+    from otecdyn.motion.solve import band_layout, solve_banded
+
+    rng = np.random.default_rng(9)
+    comps, full, rhs = random_chain(rng, [4] * 10, [(k, k + 1) for k in range(9)])
+    mask = (np.add.outer(np.arange(4), np.arange(4)) % 2 == 0)
+    for c in comps:  # keep only couplings between DOFs of equal parity, in every block
+        m = np.tile(mask, (c.Z.shape[-1] // 4,) * 2)
+        object.__setattr__(c, "Z", c.Z * m)
+    full = full * np.tile(mask, (10, 10))
+    system = assemble(comps, np.linspace(0.1, 1, NW), np.zeros(NB))
+    layout = band_layout(system)
+    assert max(layout.kl, layout.ku) <= 3 < 7
+    np.testing.assert_allclose(solve_banded(system, layout), reference(full, rhs), rtol=1e-10, atol=1e-12)
+
+
+def test_banded_solve_reports_a_singular_frequency():
+    from otecdyn.motion.solve import solve_banded
+
+    rng = np.random.default_rng(10)
+    comps, full, rhs = random_chain(rng, [6] * 5, [(k, k + 1) for k in range(4)])
+    system = assemble(comps, np.linspace(0.1, 1, NW), np.zeros(NB))
+    for key in list(system.Z):  # zero the whole last block row and column at the third frequency
+        if 4 in key:
+            blk = system.Z[key].copy()
+            blk[2] = 0.0
+            system.Z[key] = blk
+    with pytest.raises(ComputationError, match="singular at omega = 0.4"):
+        solve_banded(system)
+
+
 def test_block_banded_bandwidth_two():
     rng = np.random.default_rng(2)
     sizes = [6] * 7
@@ -250,7 +300,8 @@ def test_linearization_redoes_the_loop_densely_when_the_converged_block_lu_fails
 
     omega, beta = np.linspace(0.1, 1, NW), np.zeros(NB)
     system = assemble(comps, omega, beta, {"pivot": np.zeros((NW, NB))})
-    assert not solution_ok(system, solve_system(system, check=False)), "the block LU alone must fail here"
-    sol = solve_linearized(comps, omega, beta, RegularSea(np.ones((NW, NB))))
+    x_block = solve_system(system, "block", check=False)
+    assert not solution_ok(system, x_block, "block"), "the block LU alone must fail here"
+    sol = solve_linearized(comps, omega, beta, RegularSea(np.ones((NW, NB))), method="block")
     x = np.concatenate([sol.x[f"n{k}"] for k in range(4)], axis=-1)
     np.testing.assert_allclose(x, reference(full, rhs), rtol=1e-8, atol=1e-10)

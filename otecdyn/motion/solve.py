@@ -1,11 +1,17 @@
-"""Batched solvers for the assembled block system (no inverse, no loop over DOFs or frequencies).
+"""Solvers for the assembled block system, batched or looped over frequency at LAPACK speed.
 
-* :func:`solve_block_banded`: block Gaussian elimination (block LU without pivoting between
-  blocks, LAPACK partial pivoting inside each diagonal block) for a block-banded system of
-  bandwidth p; p = 1 is the block-tridiagonal (Thomas) algorithm of ROTEC eq. 30. The loop runs
-  over block rows; every operation is batched over frequency (and heading) with numpy.
-  Cost ~ n_blocks p^2 b^3 per frequency instead of (n_blocks b)^3.
-* :func:`solve_dense`: the whole matrix, batched LU (`numpy.linalg.solve`) over frequency.
+* :func:`solve_banded` (the default for coupled systems): the scalar non-zero pattern of Z
+  (union over frequencies and headings) is renumbered by reverse Cuthill-McKee, which also
+  separates uncoupled DOF sets (a symmetric platform with a vertical pipe: surge-heave-pitch and
+  the bending in x-z from sway-roll-yaw and the bending in y-z), and each frequency's band is
+  solved by LAPACK zgbsv, LU with partial pivoting across the whole band. A platform with a
+  100-element pipe has half-bandwidth 3 after renumbering instead of 11 in node order.
+* :func:`solve_block_banded` / :func:`solve_block_tridiagonal`: block Gaussian elimination
+  (pivoting inside diagonal blocks only) batched over frequency with numpy, the loop running
+  over block rows; p = 1 is the block Thomas algorithm of ROTEC eq. 30. Kept as method
+  "block", with a residual check and the dense fallback.
+* :func:`solve_dense`: the whole matrix, batched LU (`numpy.linalg.solve`) over frequency; for
+  small systems (a few bodies), where it is the fastest.
 
 The right-hand sides of all headings are solved together with one factorization when Z does
 not depend on heading.
@@ -13,6 +19,7 @@ not depend on heading.
 
 from __future__ import annotations
 
+from dataclasses import dataclass
 from typing import Literal
 
 import numpy as np
@@ -147,13 +154,112 @@ def solve_block_banded(system: System) -> np.ndarray:
     return _unrhs(out, columns)
 
 
-Method = Literal["auto", "banded", "dense"]
+@dataclass(frozen=True)
+class BandLayout:
+    """Where the non-zeros of Z go in LAPACK band storage after renumbering.
+
+    Attributes
+    ----------
+    perm
+        Renumbered position -> original DOF index (reverse Cuthill-McKee of the pattern).
+    entries
+        (block key, local rows, local columns) of the non-zeros of each block, in gather order.
+    row, col
+        Renumbered row and column of every gathered non-zero.
+    kl, ku
+        Lower and upper half-bandwidths after renumbering.
+    """
+
+    perm: np.ndarray
+    entries: tuple[tuple[tuple[int, int], np.ndarray, np.ndarray], ...]
+    row: np.ndarray
+    col: np.ndarray
+    kl: int
+    ku: int
+
+    @property
+    def size(self) -> int:
+        return int(self.perm.size)
+
+
+def band_layout(system: System) -> BandLayout:
+    """Scalar non-zero pattern of Z (any frequency, any heading), renumbered for a narrow band."""
+    from scipy.sparse import coo_matrix
+    from scipy.sparse.csgraph import reverse_cuthill_mckee
+
+    offs = np.concatenate([[0], np.cumsum(system.block_sizes)])
+    n = int(offs[-1])
+    entries, rows, cols = [], [], []
+    for key, blk in system.Z.items():
+        r, c = np.nonzero(np.any(blk != 0, axis=(0, 1)))
+        entries.append((key, r, c))
+        rows.append(offs[key[0]] + r)
+        cols.append(offs[key[1]] + c)
+    row, col = np.concatenate(rows), np.concatenate(cols)
+    graph = coo_matrix((np.ones(row.size), (row, col)), shape=(n, n)).tocsr()
+    perm = np.asarray(reverse_cuthill_mckee(graph + graph.T, symmetric_mode=True))
+    new_of = np.empty(n, int)
+    new_of[perm] = np.arange(n)
+    row, col = new_of[row], new_of[col]
+    kl = int(max(np.max(row - col, initial=0), 0))
+    ku = int(max(np.max(col - row, initial=0), 0))
+    return BandLayout(perm, tuple(entries), row, col, kl, ku)
+
+
+def solve_banded(system: System, layout: BandLayout | None = None) -> np.ndarray:
+    """x [nw, nbeta, N] by LAPACK zgbsv (banded LU, partial pivoting) at each frequency (and heading).
+
+    One call per frequency (per frequency and heading if Z depends on heading) on the
+    renumbered band: numpy has no batched banded solver, and the band of a platform + pipe
+    (N = 612, kl = ku = 3) costs ~0.1 ms a call, against ~0.4 ms a block row for the batched
+    block LU. Band storage (LAPACK): A[i, j] at ab[kl + ku + i - j, j].
+    """
+    from scipy.linalg.lapack import zgbsv
+
+    lay = band_layout(system) if layout is None else layout
+    n, kl, ku = lay.size, lay.kl, lay.ku
+    nw, nz = system.Z[lay.entries[0][0]].shape[:2]
+    nbeta = system.F[0].shape[1]
+    vals = np.concatenate([system.Z[key][:, :, r, c] for key, r, c in lay.entries], axis=-1)
+    vals = vals.reshape(nw * nz, -1)
+    F = np.concatenate(system.F, axis=-1).reshape(nw * nz, nbeta // nz, n)
+    band_index = (lay.col, kl + ku + lay.row - lay.col)
+    out = np.empty_like(F)
+    # one frequency (and heading) at a time: its band (~0.1 MB) and right-hand sides stay in
+    # cache, and no array of all frequencies' bands is built
+    for k in range(nw * nz):
+        ab = np.zeros((n, 2 * kl + ku + 1), complex)  # the transpose of LAPACK's Fortran (ldab, N)
+        ab[band_index] = vals[k]
+        b = np.take(F[k], lay.perm, axis=-1)           # [ncol, N] renumbered; .T is Fortran (N, ncol)
+        _, _, xk, info = zgbsv(kl, ku, ab.T, b.T, overwrite_ab=1, overwrite_b=1)
+        if info > 0:
+            raise ComputationError(f"the system of motion is singular at omega = {system.omega[k // nz]:.4g} rad/s "
+                                   "(is a body free in a direction with no stiffness?)")
+        if info < 0:  # pragma: no cover - an argument error is a bug here
+            raise ComputationError(f"zgbsv: illegal argument {-info}")
+        out[k][:, lay.perm] = xk.T
+    out = out.reshape(nw, nbeta, n)
+    if not np.all(np.isfinite(out)):
+        raise ComputationError("the banded LU produced non-finite values (a singular or badly scaled system)")
+    return out
+
+
+Method = Literal["auto", "banded", "block", "dense"]
 
 
 def choose_method(system: System) -> str:
-    """'banded' when the block bandwidth is small compared with the number of blocks."""
+    """'block' when the block bandwidth is small compared with the number of blocks (block LU)."""
     nblk = len(system.F)
-    return "banded" if nblk >= 3 and 2 * system.bandwidth + 1 < nblk else "dense"
+    return "block" if nblk >= 3 and 2 * system.bandwidth + 1 < nblk else "dense"
+
+
+BANDED_MIN_SIZE = 24
+"""Below this many unknowns the batched dense LU is the fastest (one numpy call for all frequencies)."""
+
+
+def _narrow(layout: BandLayout) -> bool:
+    """True if the band is narrow enough for the banded LU to pay (width at most a third of N)."""
+    return layout.size >= BANDED_MIN_SIZE and 3 * (2 * layout.kl + layout.ku + 1) <= layout.size
 
 
 def residual(system: System, x: np.ndarray) -> float:
@@ -198,29 +304,43 @@ RESIDUAL_LIMIT = 1e-8
 """Largest relative residual (:func:`residual`) accepted from the block LU before the dense fallback."""
 
 
-def _plan(system: System, method: Method) -> tuple[System, str]:
-    """The system as it will be solved (maybe renumbered) and the method ("banded" or "dense")."""
-    chosen = choose_method(system) if method == "auto" else method
-    if method == "auto" and chosen == "dense" and len(system.F) >= 3:
+def _plan(system: System, method: Method) -> tuple[System, str, BandLayout | None]:
+    """The system as it will be solved (maybe renumbered), the method and the band layout.
+
+    "auto": the LAPACK banded LU if the renumbered band is narrow, else the dense LU.
+    "block": the block LU, on the blocks as ordered or renumbered by block reverse
+    Cuthill-McKee if that makes them banded, else the dense LU.
+    """
+    if method == "dense":
+        return system, "dense", None
+    if method in ("auto", "banded"):
+        layout = band_layout(system)
+        if method == "banded" or _narrow(layout):
+            return system, "banded", layout
+        return system, "dense", None
+    if method != "block":
+        raise ValueError(f"solve method must be auto, banded, block or dense, got {method!r}")
+    chosen = choose_method(system)
+    if chosen == "dense" and len(system.F) >= 3:
         renumbered = reorder(system)
-        if choose_method(renumbered) == "banded":
-            return renumbered, "banded"
-    return system, chosen
+        if choose_method(renumbered) == "block":
+            return renumbered, "block", None
+    return system, chosen, None
 
 
 def solve_system(system: System, method: Method = "auto", check: bool = True) -> dict[str, np.ndarray]:
     """Solve and split the solution per DOF group: name -> [nw, nbeta, size] complex.
 
-    "auto": the block-banded LU if the blocks as ordered are banded, else after a reverse
-    Cuthill-McKee renumbering if that makes them banded, else the dense LU.
-    `check=False` skips the residual check of a block-LU solution (the dense fallback is then
-    taken only if the block LU fails outright): an iteration that solves many systems checks
-    only its last one with :func:`solution_ok`.
+    "auto": the banded LU (LAPACK, partial pivoting) if the renumbered band is narrow, else the
+    dense LU. "block": the block LU, whose pivoting stays inside blocks, so its residual is
+    checked and a failing solve is redone densely; `check=False` skips that check (the dense
+    fallback is then taken only if the block LU fails outright): an iteration that solves many
+    systems checks only its last one with :func:`solution_ok`.
     """
-    system, chosen = _plan(system, method)
+    system, chosen, layout = _plan(system, method)
     if chosen == "banded":
-        # the block LU pivots only inside blocks: a singular or near-singular pivot block (possible
-        # in a system that is itself regular) falls back to the dense LU
+        x = solve_banded(system, layout)
+    elif chosen == "block":
         try:
             x = solve_block_tridiagonal(system) if _uniform_tridiagonal(system) else solve_block_banded(system)
             bad = check and residual(system, x) > RESIDUAL_LIMIT
@@ -240,10 +360,10 @@ def solve_system(system: System, method: Method = "auto", check: bool = True) ->
 def solution_ok(system: System, x: dict[str, np.ndarray], method: Method = "auto") -> bool:
     """False if `x` (from ``solve_system(system, method, check=False)``) fails the block-LU residual check.
 
-    A system solved by the dense LU always passes (it is the fallback).
+    A system solved by the dense or the banded LU (both with partial pivoting) always passes.
     """
-    plan, chosen = _plan(system, method)
-    if chosen != "banded":
+    plan, chosen, _ = _plan(system, method)
+    if chosen != "block":
         return True
     offs = np.concatenate([[0], np.cumsum(plan.block_sizes)])
     first = next(iter(x.values()))

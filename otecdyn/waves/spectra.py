@@ -38,7 +38,7 @@ from __future__ import annotations
 from functools import lru_cache
 
 import numpy as np
-from scipy import integrate, special
+from scipy import special
 
 from otecdyn.waves.dispersion import G_STANDARD
 
@@ -123,6 +123,8 @@ def _jonswap_norm(gamma: float, sigma_a: float, sigma_b: float) -> float:
     def f(x: float) -> float:
         xa = np.array([x])
         return float((_shape_b(xa) * _peak_factor(xa, gamma, sigma_a, sigma_b))[0])
+
+    from scipy import integrate  # on first use: scipy.integrate imports scipy.optimize (~0.2 s)
 
     # the shape decays like x^-5: split at the peak region for accuracy
     parts = [integrate.quad(f, a, b, limit=200, epsabs=0, epsrel=1e-12)[0] for a, b in ((0, 1), (1, 3), (3, np.inf))]
@@ -287,6 +289,8 @@ def jonswap_period_ratios(gamma: float = 3.3, sigma_a: float = 0.07, sigma_b: fl
     """
     if not (gamma >= 1.0):
         raise ValueError(f"gamma must be >= 1, got {gamma}")
+
+    from scipy import integrate
 
     def moment(n: int) -> float:
         def f(x: float) -> float:
