@@ -97,10 +97,15 @@ def test_stacked_block_thomas_equals_dense_reference(heading_dependent):
     np.testing.assert_allclose(solve_block_banded(system), ref, rtol=1e-10, atol=1e-12)
 
 
+@pytest.mark.parametrize("chunk", [16, 3])
 @pytest.mark.parametrize("heading_dependent", [False, True])
-def test_lapack_banded_solve_equals_dense_reference(heading_dependent):
-    """Random chain with sparse blocks: renumbered band, zgbsv per frequency (and heading)."""
+def test_lapack_banded_solve_equals_dense_reference(heading_dependent, chunk, monkeypatch):
+    """Random chain: renumbered band, zgbsv on chunks of frequencies (and headings) stacked
+    along one diagonal; chunk 3 of 7 frequencies (x 3 headings) leaves a short last chunk."""
+    from otecdyn.motion import solve as solve_module
     from otecdyn.motion.solve import band_layout, solve_banded
+
+    monkeypatch.setattr(solve_module, "BANDED_CHUNK", chunk)
 
     rng = np.random.default_rng(8)
     comps, full, rhs = random_chain(rng, [6] * 12, [(k, k + 1) for k in range(11)], heading_dependent)
@@ -305,3 +310,51 @@ def test_linearization_redoes_the_loop_densely_when_the_converged_block_lu_fails
     sol = solve_linearized(comps, omega, beta, RegularSea(np.ones((NW, NB))), method="block")
     x = np.concatenate([sol.x[f"n{k}"] for k in range(4)], axis=-1)
     np.testing.assert_allclose(x, reference(full, rhs), rtol=1e-8, atol=1e-10)
+
+
+def test_cached_band_layout_is_rebuilt_when_the_pattern_grows():
+    """A linearization loop reuses the band layout of its structure; an entry that becomes
+    non-zero outside the cached pattern must force a new layout (the answer stays exact)."""
+    from otecdyn.motion.solve import cached_band_layout
+
+    rng = np.random.default_rng(11)
+    comps, full, rhs = random_chain(rng, [4] * 10, [(k, k + 1) for k in range(9)])
+    mask = (np.add.outer(np.arange(4), np.arange(4)) % 2 == 0)
+    for c in comps:
+        object.__setattr__(c, "Z", c.Z * np.tile(mask, (c.Z.shape[-1] // 4,) * 2))
+    system = assemble(comps, np.linspace(0.1, 1, NW), np.zeros(NB))
+    first = cached_band_layout(system)
+    assert cached_band_layout(system) is first
+    blk = system.Z[(3, 3)].copy()
+    blk[:, :, 0, 1] = 0.5  # couples the two DOF sets
+    system.Z[(3, 3)] = blk
+    from otecdyn.motion.solve import solve_banded
+
+    solve_banded(system, first)  # notices the new coupling and replaces the cached layout
+    second = cached_band_layout(system)
+    assert second is not first and second.kl > first.kl
+    full_now = full * np.tile(mask, (10, 10))
+    full_now[:, :, 12, 13] += 0.5
+    x = solve_system(system)
+    np.testing.assert_allclose(np.concatenate([x[f"n{k}"] for k in range(10)], axis=-1), reference(full_now, rhs),
+                               rtol=1e-10, atol=1e-12)
+
+
+def test_round_off_couplings_do_not_merge_uncoupled_dof_sets():
+    """Couplings of 1e-22 of the diagonal between two otherwise separate DOF sets (a strip-theory
+    hull's sway-heave terms) stay out of the band (ROUND_OFF), and the answer is still the dense
+    one with them in."""
+    from otecdyn.motion.solve import band_layout, solve_banded
+
+    rng = np.random.default_rng(12)
+    comps, _, _ = random_chain(rng, [4] * 10, [(k, k + 1) for k in range(9)])
+    mask = (np.add.outer(np.arange(4), np.arange(4)) % 2 == 0)
+    for c in comps:
+        m = np.tile(mask, (c.Z.shape[-1] // 4,) * 2)
+        object.__setattr__(c, "Z", c.Z * m + 1e-22 * (~m) * np.abs(c.Z).max())
+    system = assemble(comps, np.linspace(0.1, 1, NW), np.zeros(NB))
+    full, rhs = system.dense()  # the reference keeps the tiny couplings
+    layout = band_layout(system)
+    assert max(layout.kl, layout.ku) <= 3
+    np.testing.assert_allclose(solve_banded(system, layout), reference(np.broadcast_to(full, (NW, NB) + full.shape[2:]),
+                                                                       rhs), rtol=1e-10, atol=1e-12)

@@ -136,8 +136,11 @@ def test_power_of_the_wave_load_is_dissipated_by_the_drag_damping():
                            IterationSettings(tolerance=1e-6))
     x = comp.node_motion(sol.x)[:, 0]                       # [nw, node, 6]
     state = sol.states["p"][:, 0]                          # [nw, node, 2]
-    blocks = comp.blocks(omega, beta, sol.states["p"])
-    force = np.stack([b.force[:, 0] for b in blocks if b.force is not None], axis=1)  # [nw, node, 6]
+    node = {g.name: k for k, g in enumerate(comp.owns)}
+    force = np.zeros(x.shape, complex)                      # [nw, node, 6], every block's share summed
+    for b in comp.blocks(omega, beta, sol.states["p"]):
+        if b.force is not None:
+            force[:, node[b.acts_on[0]]] += b.force[:, 0]
     p_in = 0.5 * np.real(np.sum(np.conj(force) * 1j * omega[:, None, None] * x, axis=(1, 2)))
     p_out = 0.5 * omega**2 * np.sum(state * np.abs(x[..., :2]) ** 2, axis=(1, 2))
     np.testing.assert_allclose(p_in, p_out, rtol=1e-6)

@@ -279,3 +279,24 @@ def test_anderson_mixing_reaches_the_drag_fixed_point_of_plain_averaging():
     scale = np.abs(plain).max()
     assert np.max(np.abs(mixed - plain)) < 1e-5 * scale
     assert runs["anderson"].iterations < runs["none"].iterations
+
+
+def test_pass_assembler_equals_a_full_assembly_every_pass():
+    """The loop sums the state-independent blocks once (PassAssembler); each pass must give the
+    system a full assembly with the same state gives (to round-off of the summation order)."""
+    from otecdyn.motion.assemble import PassAssembler
+
+    deck = parse_deck(deck_text(), "rotec_fig7.toml", DECKS)
+    omega, beta = deck.analysis.omega_grid(), deck.analysis.headings_rad()
+    comps = [stand_in_barge(deck, omega, beta)] + list(motion_pipes.components(deck, {}))
+    sea = motion_pipes.sea_from_deck(deck, omega, beta)
+    pipe = comps[-1]
+    state0 = {pipe.name: pipe.initial_state(omega, beta, sea)}
+    passes = PassAssembler(comps, omega, beta, state0)
+    for states in (state0, {pipe.name: 1.7 * state0[pipe.name]}, state0):
+        fast, full = passes(states), assemble(comps, omega, beta, states)
+        assert fast.block_groups == full.block_groups and set(fast.Z) == set(full.Z)
+        for key, blk in full.Z.items():
+            np.testing.assert_allclose(fast.Z[key], blk, rtol=1e-13, atol=1e-13 * np.abs(blk).max())
+        for a, b in zip(fast.F, full.F):
+            np.testing.assert_allclose(a, b, rtol=1e-13, atol=1e-13 * max(np.abs(b).max(), 1e-300))

@@ -105,42 +105,56 @@ def impedance(blocks: Blocks, omega: np.ndarray, name: str, n: int, broadcast: b
     return total
 
 
-def assemble(components: Sequence[Any], omega: np.ndarray, wave_direction: np.ndarray,
-             states: Mapping[str, Any] | None = None) -> System:
-    """Build the block system of `components` at all frequencies and headings.
+def _contributions(components: Sequence[Any], omega: np.ndarray, wave_direction: np.ndarray,
+                   states: Mapping[str, Any], by_name: Mapping[str, DofGroup], part: str = "all"
+                   ) -> list[tuple[str, Blocks]]:
+    """(component name, Blocks) of every component; `part` "fixed" / "state" splits the components
+    that have `state_blocks` (their blocks(None) is the state-independent part)."""
+    out: list[tuple[str, Blocks]] = []
+    for comp in components:
+        split = hasattr(comp, "state_blocks")
+        if part == "fixed":
+            got = comp.blocks(omega, wave_direction, None) if split or not hasattr(comp, "update_state") else []
+        elif part == "state":
+            if split:
+                got = comp.state_blocks(omega, wave_direction, states.get(comp.name))
+            elif hasattr(comp, "update_state"):
+                got = comp.blocks(omega, wave_direction, states.get(comp.name))
+            else:
+                got = []
+        else:
+            got = comp.blocks(omega, wave_direction, states.get(comp.name))
+        for blk in ([got] if isinstance(got, Blocks) else got):
+            missing = [g for g in blk.acts_on if g not in by_name]
+            if missing:
+                raise ComputationError(f"component {comp.name!r} acts on unknown DOF groups {missing}")
+            out.append((comp.name, blk))
+    return out
 
-    Parameters
-    ----------
-    components
-        Objects following :class:`otecdyn.motion.components.Component`.
-    omega
-        Frequencies [rad/s], [nw].
-    wave_direction
-        Headings [rad], [nbeta].
-    states
-        Component name -> current linearized coefficients (for :class:`Linearized` ones).
-    """
-    omega = np.asarray(omega, float)
-    wave_direction = np.asarray(wave_direction, float)
-    nw, nb = omega.size, wave_direction.size
-    states = states or {}
+
+@dataclass
+class _Layout:
+    groups: tuple[DofGroup, ...]
+    by_name: dict[str, DofGroup]
+    block_groups: list[tuple[str, ...]]
+    place: dict[str, tuple[int, slice]]
+    sizes: list[int]
+
+
+def _groups(components: Sequence[Any]) -> tuple[list[DofGroup], dict[str, DofGroup]]:
     groups: list[DofGroup] = []
     for comp in components:
         groups.extend(comp.owns)
     by_name = {g.name: g for g in groups}
     if len(by_name) != len(groups):
         raise ComputationError("two components own DOF groups of the same name")
-    contributions: list[tuple[str, Blocks]] = []
-    for comp in components:
-        out = comp.blocks(omega, wave_direction, states.get(comp.name))
-        for blk in ([out] if isinstance(out, Blocks) else out):
-            missing = [g for g in blk.acts_on if g not in by_name]
-            if missing:
-                raise ComputationError(f"component {comp.name!r} acts on unknown DOF groups {missing}")
-            contributions.append((comp.name, blk))
+    return groups, by_name
 
-    # Solver blocks: ordinary groups in order; a multiplier group joins the latest ordinary
-    # group its owner acts on.
+
+def _layout(components: Sequence[Any], groups: list[DofGroup], by_name: dict[str, DofGroup],
+            contributions: Sequence[tuple[str, Blocks]]) -> _Layout:
+    """Solver blocks: ordinary groups in order; a multiplier group joins the latest ordinary
+    group its owner acts on."""
     order = {g.name: k for k, g in enumerate(groups)}
     block_of: dict[str, int] = {}
     block_groups: list[list[str]] = []
@@ -166,11 +180,16 @@ def assemble(components: Sequence[Any], omega: np.ndarray, wave_direction: np.nd
             place[nm] = (k, slice(start, start + by_name[nm].size))
             start += by_name[nm].size
         sizes.append(start)
+    return _Layout(tuple(groups), by_name, [tuple(b) for b in block_groups], place, sizes)
 
-    Z: dict[tuple[int, int], np.ndarray] = {}
-    F = [np.zeros((nw, nb, s), complex) for s in sizes]
+
+def _accumulate(Z: dict, F: list, contributions: Sequence[tuple[str, Blocks]], lay: _Layout, omega: np.ndarray,
+                nb: int, shared: set) -> None:
+    """Add `contributions` into Z and F in place; arrays whose key is in `shared` (or index, for F)
+    belong to another system and are copied before the first addition."""
+    nw = omega.size
     for name, blk in contributions:
-        n_each = [by_name[g].size for g in blk.acts_on]
+        n_each = [lay.by_name[g].size for g in blk.acts_on]
         offs = np.concatenate([[0], np.cumsum(n_each)])
         n = int(offs[-1])
         z = impedance(blk, omega, name, n, broadcast=False)
@@ -178,36 +197,114 @@ def assemble(components: Sequence[Any], omega: np.ndarray, wave_direction: np.nd
             if z.shape[1] not in (1, nb):
                 raise ComputationError(f"component {name!r}: heading axis of length {z.shape[1]}, expected {nb}")
             for a, ga in enumerate(blk.acts_on):
-                ia, sa = place[ga]
+                ia, sa = lay.place[ga]
                 for b, gb in enumerate(blk.acts_on):
-                    ib, sb = place[gb]
+                    ib, sb = lay.place[gb]
                     sub = z[:, :, offs[a]:offs[a + 1], offs[b]:offs[b + 1]]
                     if not np.any(sub):
                         continue
-                    cur = Z.get((ia, ib))
+                    key = (ia, ib)
+                    cur = Z.get(key)
                     if cur is None:
                         # frequency-independent sums stay one matrix until a frequency-dependent term
                         # joins them (the same additions in the same order, ~4x fewer operations)
-                        cur = np.zeros((sub.shape[0], 1, sizes[ia], sizes[ib]), complex)
+                        cur = np.zeros((sub.shape[0], 1, lay.sizes[ia], lay.sizes[ib]), complex)
+                    elif key in shared:
+                        cur = cur.copy()
+                    shared.discard(key)
                     if sub.shape[0] > cur.shape[0] or sub.shape[1] > cur.shape[1]:
                         cur = np.broadcast_to(cur, (max(sub.shape[0], cur.shape[0]), max(sub.shape[1], cur.shape[1]))
                                               + cur.shape[2:]).copy()
                     cur[:, :, sa, sb] += sub
-                    Z[(ia, ib)] = cur
+                    Z[key] = cur
         if blk.force is not None:
             f = np.asarray(blk.force)
             if f.shape != (nw, nb, n):
                 raise ComputationError(f"component {name!r}: force has shape {f.shape}, expected {(nw, nb, n)}")
             for a, ga in enumerate(blk.acts_on):
-                ia, sa = place[ga]
+                ia, sa = lay.place[ga]
+                if ("F", ia) in shared:
+                    F[ia] = F[ia].copy()
+                    shared.discard(("F", ia))
                 F[ia][:, :, sa] += f[:, :, offs[a]:offs[a + 1]]
+
+
+def _finish(Z: dict, F: list, lay: _Layout, omega: np.ndarray, wave_direction: np.ndarray) -> System:
+    """Broadcast every block to [nw, nz] (one heading axis for all) and check the diagonal."""
+    nw = omega.size
     # One heading axis for all blocks: 1 if no block depends on heading, else nbeta.
     nz = max((z.shape[1] for z in Z.values()), default=1)
     Z = {k: (v if v.shape[0] == nw else np.ascontiguousarray(np.broadcast_to(v, (nw,) + v.shape[1:])))
          for k, v in Z.items()}
     if nz > 1:
         Z = {k: np.broadcast_to(v, (nw, nz) + v.shape[2:]) for k, v in Z.items()}
-    for k in range(len(sizes)):
+    for k in range(len(lay.sizes)):
         if (k, k) not in Z:
-            raise ComputationError(f"DOF group(s) {block_groups[k]} have no diagonal block: nothing restrains them")
-    return System(omega, wave_direction, tuple(groups), [tuple(b) for b in block_groups], place, Z, F)
+            raise ComputationError(f"DOF group(s) {lay.block_groups[k]} have no diagonal block: nothing restrains them")
+    return System(omega, wave_direction, lay.groups, lay.block_groups, lay.place, Z, F)
+
+
+def assemble(components: Sequence[Any], omega: np.ndarray, wave_direction: np.ndarray,
+             states: Mapping[str, Any] | None = None) -> System:
+    """Build the block system of `components` at all frequencies and headings.
+
+    Parameters
+    ----------
+    components
+        Objects following :class:`otecdyn.motion.components.Component`.
+    omega
+        Frequencies [rad/s], [nw].
+    wave_direction
+        Headings [rad], [nbeta].
+    states
+        Component name -> current linearized coefficients (for :class:`Linearized` ones).
+    """
+    omega = np.asarray(omega, float)
+    wave_direction = np.asarray(wave_direction, float)
+    groups, by_name = _groups(components)
+    contributions = _contributions(components, omega, wave_direction, states or {}, by_name)
+    lay = _layout(components, groups, by_name, contributions)
+    Z: dict[tuple[int, int], np.ndarray] = {}
+    F = [np.zeros((omega.size, wave_direction.size, s), complex) for s in lay.sizes]
+    _accumulate(Z, F, contributions, lay, omega, wave_direction.size, set())
+    return _finish(Z, F, lay, omega, wave_direction)
+
+
+class PassAssembler:
+    """The assembly of a linearization loop: the state-independent part once, the rest each pass.
+
+    Components that are not amplitude dependent, and the state-independent part
+    ``blocks(omega, beta, None)`` of those that also define ``state_blocks(omega, beta, state)``,
+    are summed once; each call adds ``state_blocks`` (or the whole ``blocks(.., state)`` of
+    amplitude-dependent components without it). The result equals :func:`assemble` up to the
+    order of the additions (round-off).
+    """
+
+    def __init__(self, components: Sequence[Any], omega: np.ndarray, wave_direction: np.ndarray,
+                 states: Mapping[str, Any]):
+        self.components = list(components)
+        self.omega = np.asarray(omega, float)
+        self.wave_direction = np.asarray(wave_direction, float)
+        groups, self.by_name = _groups(self.components)
+        fixed = _contributions(self.components, self.omega, self.wave_direction, {}, self.by_name, "fixed")
+        first = _contributions(self.components, self.omega, self.wave_direction, states, self.by_name, "state")
+        self.layout = _layout(self.components, groups, self.by_name, fixed + first)
+        Z: dict[tuple[int, int], np.ndarray] = {}
+        self.F = [np.zeros((self.omega.size, self.wave_direction.size, s), complex) for s in self.layout.sizes]
+        _accumulate(Z, self.F, fixed, self.layout, self.omega, self.wave_direction.size, set())
+        # broadcast once to all frequencies, not in every pass
+        nw = self.omega.size
+        self.Z = {k: np.ascontiguousarray(np.broadcast_to(v, (nw,) + v.shape[1:])) for k, v in Z.items()}
+        self._first = (states, first)
+
+    def __call__(self, states: Mapping[str, Any]) -> System:
+        if self._first is not None and states is self._first[0]:  # the states given at construction
+            extra = self._first[1]
+        else:
+            extra = _contributions(self.components, self.omega, self.wave_direction, states, self.by_name, "state")
+        self._first = None
+        Z = dict(self.Z)
+        F = list(self.F)
+        shared = set(Z) | {("F", k) for k in range(len(F))}
+        _accumulate(Z, F, extra, self.layout, self.omega, self.wave_direction.size, shared)
+        return _finish(Z, F, self.layout, self.omega, self.wave_direction)

@@ -28,7 +28,7 @@ from typing import Any
 import numpy as np
 
 from otecdyn.errors import ConvergenceError
-from otecdyn.motion.assemble import System, assemble
+from otecdyn.motion.assemble import PassAssembler, System, assemble
 from otecdyn.motion.components import Response, Sea
 from otecdyn.motion.solve import Method, solution_ok, solve_system
 
@@ -108,8 +108,9 @@ def solve_linearized(components: Sequence[Any], omega: np.ndarray, wave_directio
     if nonlinear and settings.acceleration == "anderson":
         mixer = AndersonMixer(settings.history, settings.relaxation)
     history: list[float] = []
+    assembler = PassAssembler(components, omega, wave_direction, states) if nonlinear else None
     for it in range(1, settings.max_iterations + 1):
-        system = assemble(components, omega, wave_direction, states)
+        system = assembler(states) if assembler is not None else assemble(components, omega, wave_direction, states)
         # the block-LU residual is checked once, on the converged solution (below)
         x = solve_system(system, method, check=not nonlinear)
         if not nonlinear:

@@ -104,19 +104,29 @@ class PipeComponent:
         for j, link in enumerate(self.model.joint_links):
             out.append(Blocks((names[link], names[link + 1]), stiffness=kj[j],
                               damping=bj[j] if np.any(bj[j]) else None))
-        c_l = None if state is None else np.asarray(state, float)  # [.., .., n_nodes, 2]
-        force = nodal.copy()
-        if c_l is not None:
-            force[..., :2] += c_l * u
         for k, nm in enumerate(names):
-            damp = None
-            if c_l is not None:
-                ck = c_l[..., k, :]
-                damp = np.zeros(ck.shape[:-1] + (6, 6))
-                damp[..., 0, 0] = ck[..., 0]
-                damp[..., 1, 1] = ck[..., 1]
-                damp = damp[0, 0] if damp.shape[:2] == (1, 1) else damp
-            out.append(Blocks((nm,), mass=m[k], damping=damp, force=force[..., k, :]))
+            out.append(Blocks((nm,), mass=m[k], force=nodal[..., k, :]))
+        return out + self.state_blocks(omega, beta, state)
+
+    def state_blocks(self, omega, wave_direction, state) -> list[Blocks]:
+        """The drag part alone: C_L on the horizontal DOFs of each node and C_L u its force (eq. 6).
+
+        ``blocks(.., None)`` is everything else, so the linearization loop sums that once.
+        """
+        if state is None:
+            return []
+        omega = np.asarray(omega, float)
+        _, _, u = self._cache(omega, np.asarray(wave_direction, float))
+        c_l = np.asarray(state, float)  # [1 | nw, 1 | nbeta, n_nodes, 2]
+        force = np.zeros(u.shape[:-1] + (6,), complex)
+        force[..., :2] = c_l * u
+        damp = np.zeros(c_l.shape[:-1] + (6, 6))
+        damp[..., 0, 0] = c_l[..., 0]
+        damp[..., 1, 1] = c_l[..., 1]
+        out = []
+        for k, g in enumerate(self.owns):
+            dk = damp[0, 0, k] if damp.shape[:2] == (1, 1) else damp[..., k, :, :]
+            out.append(Blocks((g.name,), damping=dk, force=force[..., k, :]))
         return out
 
     # -- the drag linearization hook (Paulling eq. 3-4, steps 1-5) ------------------------

@@ -3,9 +3,10 @@
 * :func:`solve_banded` (the default for coupled systems): the scalar non-zero pattern of Z
   (union over frequencies and headings) is renumbered by reverse Cuthill-McKee, which also
   separates uncoupled DOF sets (a symmetric platform with a vertical pipe: surge-heave-pitch and
-  the bending in x-z from sway-roll-yaw and the bending in y-z), and each frequency's band is
-  solved by LAPACK zgbsv, LU with partial pivoting across the whole band. A platform with a
-  100-element pipe has half-bandwidth 3 after renumbering instead of 11 in node order.
+  the bending in x-z from sway-roll-yaw and the bending in y-z), and the bands of 16
+  frequencies at a time, stacked along one diagonal, are solved by one LAPACK zgbsv call: LU
+  with partial pivoting across the whole band. A platform with a 100-element pipe has half-bandwidth 3 after
+  renumbering instead of 11 in node order.
 * :func:`solve_block_banded` / :func:`solve_block_tridiagonal`: block Gaussian elimination
   (pivoting inside diagonal blocks only) batched over frequency with numpy, the loop running
   over block rows; p = 1 is the block Thomas algorithm of ROTEC eq. 30. Kept as method
@@ -164,6 +165,9 @@ class BandLayout:
         Renumbered position -> original DOF index (reverse Cuthill-McKee of the pattern).
     entries
         (block key, local rows, local columns) of the non-zeros of each block, in gather order.
+    outside
+        (block key, local rows, local columns, round-off bound) of each block's entries outside
+        the pattern (checked against the bound before a cached layout is reused).
     row, col
         Renumbered row and column of every gathered non-zero.
     kl, ku
@@ -172,6 +176,7 @@ class BandLayout:
 
     perm: np.ndarray
     entries: tuple[tuple[tuple[int, int], np.ndarray, np.ndarray], ...]
+    outside: tuple[tuple[tuple[int, int], np.ndarray, np.ndarray, np.ndarray], ...]
     row: np.ndarray
     col: np.ndarray
     kl: int
@@ -182,17 +187,34 @@ class BandLayout:
         return int(self.perm.size)
 
 
+ROUND_OFF = 1e-14
+"""An entry z_ij of Z below ROUND_OFF sqrt(max|z_ii| max|z_jj|) at every frequency is round-off
+(a strip-theory hull's sway-heave term comes out at 1e-22 of its diagonal) and is left out of
+the band pattern, so that it does not merge DOF sets that are uncoupled."""
+
+
 def band_layout(system: System) -> BandLayout:
-    """Scalar non-zero pattern of Z (any frequency, any heading), renumbered for a narrow band."""
+    """Scalar non-zero pattern of Z (any frequency, any heading), renumbered for a narrow band.
+
+    Entries below the :data:`ROUND_OFF` bound are not in the pattern (treated as zero);
+    entries of multiplier rows and columns (zero diagonal) are kept whenever they are non-zero.
+    """
     from scipy.sparse import coo_matrix
     from scipy.sparse.csgraph import reverse_cuthill_mckee
 
-    offs = np.concatenate([[0], np.cumsum(system.block_sizes)])
+    sizes = system.block_sizes
+    offs = np.concatenate([[0], np.cumsum(sizes)])
     n = int(offs[-1])
-    entries, rows, cols = [], [], []
+    diag = [np.abs(np.diagonal(system.Z[(k, k)], axis1=-2, axis2=-1)).max(axis=(0, 1)) for k in range(len(sizes))]
+    entries, outside, rows, cols = [], [], [], []
     for key, blk in system.Z.items():
-        r, c = np.nonzero(np.any(blk != 0, axis=(0, 1)))
+        bound = ROUND_OFF * np.sqrt(np.outer(diag[key[0]], diag[key[1]]))
+        pattern = np.any(np.abs(blk) > bound, axis=(0, 1))
+        r, c = np.nonzero(pattern)
         entries.append((key, r, c))
+        if not pattern.all():
+            ro, co = np.nonzero(~pattern)
+            outside.append((key, ro, co, bound[ro, co]))
         rows.append(offs[key[0]] + r)
         cols.append(offs[key[1]] + c)
     row, col = np.concatenate(rows), np.concatenate(cols)
@@ -203,41 +225,88 @@ def band_layout(system: System) -> BandLayout:
     row, col = new_of[row], new_of[col]
     kl = int(max(np.max(row - col, initial=0), 0))
     ku = int(max(np.max(col - row, initial=0), 0))
-    return BandLayout(perm, tuple(entries), row, col, kl, ku)
+    return BandLayout(perm, tuple(entries), tuple(outside), row, col, kl, ku)
+
+
+_LAYOUTS: dict[tuple, BandLayout] = {}
+"""Band layouts by system structure (block keys and sizes): a linearization loop solves the same
+structure every pass, and the pattern is the costly part of a layout."""
+
+
+def _structure(system: System) -> tuple:
+    return tuple(system.block_sizes), tuple(system.Z)
+
+
+def _gather(layout: BandLayout, system: System) -> np.ndarray | None:
+    """The values of Z at `layout`'s pattern [nw, nz, nnz], or None if Z has an entry outside it
+    above its round-off bound."""
+    if any(np.any(np.abs(system.Z[key][:, :, r, c]) > bound) for key, r, c, bound in layout.outside):
+        return None
+    return np.concatenate([system.Z[key][:, :, r, c] for key, r, c in layout.entries], axis=-1)
+
+
+def cached_band_layout(system: System) -> BandLayout:
+    """:func:`band_layout`, reused for systems of the same structure (block keys and sizes).
+
+    The caller must check that the cached pattern still covers Z (:func:`solve_banded` does).
+    """
+    key = _structure(system)
+    layout = _LAYOUTS.get(key)
+    if layout is None:
+        layout = band_layout(system)
+        if len(_LAYOUTS) >= 8:
+            _LAYOUTS.clear()
+        _LAYOUTS[key] = layout
+    return layout
+
+
+BANDED_CHUNK = 16
+"""Frequencies (or frequency-heading pairs) per zgbsv call: their bands (~1.6 MB for a platform
++ 100-element pipe) stay in cache; one call for all 200 was measured 25 % slower, one per
+frequency no faster."""
 
 
 def solve_banded(system: System, layout: BandLayout | None = None) -> np.ndarray:
-    """x [nw, nbeta, N] by LAPACK zgbsv (banded LU, partial pivoting) at each frequency (and heading).
+    """x [nw, nbeta, N] by LAPACK zgbsv (banded LU with partial pivoting), frequencies in chunks.
 
-    One call per frequency (per frequency and heading if Z depends on heading) on the
-    renumbered band: numpy has no batched banded solver, and the band of a platform + pipe
-    (N = 612, kl = ku = 3) costs ~0.1 ms a call, against ~0.4 ms a block row for the batched
-    block LU. Band storage (LAPACK): A[i, j] at ab[kl + ku + i - j, j].
+    The systems of BANDED_CHUNK frequencies (and headings, if Z depends on heading) are placed
+    one after another along the diagonal of one banded matrix: uncoupled blocks keep the band
+    (kl, ku), and partial pivoting never leaves a block (the rows below a block's last row are
+    zero in its columns), so one call is exactly that many separate banded solves.
+    Band storage (LAPACK): A[i, j] at ab[kl + ku + i - j, j].
     """
     from scipy.linalg.lapack import zgbsv
 
     lay = band_layout(system) if layout is None else layout
+    vals = _gather(lay, system)
+    if vals is None:  # a cached layout whose pattern no longer covers Z: a new one
+        lay = band_layout(system)
+        _LAYOUTS[_structure(system)] = lay
+        vals = _gather(lay, system)
     n, kl, ku = lay.size, lay.kl, lay.ku
-    nw, nz = system.Z[lay.entries[0][0]].shape[:2]
+    nw, nz = vals.shape[:2]
+    nsys = nw * nz
+    vals = vals.reshape(nsys, -1)
     nbeta = system.F[0].shape[1]
-    vals = np.concatenate([system.Z[key][:, :, r, c] for key, r, c in lay.entries], axis=-1)
-    vals = vals.reshape(nw * nz, -1)
-    F = np.concatenate(system.F, axis=-1).reshape(nw * nz, nbeta // nz, n)
-    band_index = (lay.col, kl + ku + lay.row - lay.col)
-    out = np.empty_like(F)
-    # one frequency (and heading) at a time: its band (~0.1 MB) and right-hand sides stay in
-    # cache, and no array of all frequencies' bands is built
-    for k in range(nw * nz):
-        ab = np.zeros((n, 2 * kl + ku + 1), complex)  # the transpose of LAPACK's Fortran (ldab, N)
-        ab[band_index] = vals[k]
-        b = np.take(F[k], lay.perm, axis=-1)           # [ncol, N] renumbered; .T is Fortran (N, ncol)
-        _, _, xk, info = zgbsv(kl, ku, ab.T, b.T, overwrite_ab=1, overwrite_b=1)
+    ncol = nbeta // nz  # heading-independent Z: the headings are right-hand-side columns
+    F = np.concatenate(system.F, axis=-1).reshape(nsys, ncol, n)
+    out = np.empty((nsys, ncol, n), complex)
+    band = (lay.col, kl + ku + lay.row - lay.col)
+    for c0 in range(0, nsys, BANDED_CHUNK):
+        c1 = min(nsys, c0 + BANDED_CHUNK)
+        m = c1 - c0
+        ab = np.zeros((m, n, 2 * kl + ku + 1), complex)  # C order = LAPACK's Fortran (ldab, m N)
+        ab[:, band[0], band[1]] = vals[c0:c1]
+        rhs = np.take(np.swapaxes(F[c0:c1], 0, 1), lay.perm, axis=-1)  # [ncol, m, N] = Fortran (m N, ncol)
+        _, _, x, info = zgbsv(kl, ku, ab.reshape(m * n, -1).T, rhs.reshape(ncol, m * n).T,
+                              overwrite_ab=1, overwrite_b=1)
         if info > 0:
-            raise ComputationError(f"the system of motion is singular at omega = {system.omega[k // nz]:.4g} rad/s "
+            w = (c0 + (info - 1) // n) // nz
+            raise ComputationError(f"the system of motion is singular at omega = {system.omega[w]:.4g} rad/s "
                                    "(is a body free in a direction with no stiffness?)")
         if info < 0:  # pragma: no cover - an argument error is a bug here
             raise ComputationError(f"zgbsv: illegal argument {-info}")
-        out[k][:, lay.perm] = xk.T
+        out[c0:c1][..., lay.perm] = np.swapaxes(x.T.reshape(ncol, m, n), 0, 1)
     out = out.reshape(nw, nbeta, n)
     if not np.all(np.isfinite(out)):
         raise ComputationError("the banded LU produced non-finite values (a singular or badly scaled system)")
@@ -314,7 +383,7 @@ def _plan(system: System, method: Method) -> tuple[System, str, BandLayout | Non
     if method == "dense":
         return system, "dense", None
     if method in ("auto", "banded"):
-        layout = band_layout(system)
+        layout = cached_band_layout(system)
         if method == "banded" or _narrow(layout):
             return system, "banded", layout
         return system, "dense", None
