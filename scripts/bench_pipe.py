@@ -4,7 +4,8 @@
    them), quadratic drag iterated to convergence: wall time of the whole motion solve
    (components, assembly, block-tridiagonal solves, linearization loop).
 2. The same through the command line: `otecdyn motion` on a generated deck (box barge from the
-   hydro stage, run once before the timing; spreading cos-2s over the 5 headings).
+   hydro stage, run once before the timing; spreading cos-2s over the 5 headings), best and
+   median of 7 fresh processes.
 3. One linear assemble + solve at 50, 100, 200, 400 elements: the time must grow about
    linearly with the number of elements (block-tridiagonal, ROTEC eq. 30).
 
@@ -143,16 +144,19 @@ def cli_timing() -> None:
             subprocess.run([sys.executable, "-c", "import otecdyn.cli, otecdyn.deck, otecdyn.stages.motion"],
                            capture_output=True, check=True)
             start_up = min(start_up, time.perf_counter() - t0)
-        best = np.inf
-        for _ in range(2):
+        times = []
+        for _ in range(7):
             t0 = time.perf_counter()
             res = subprocess.run(run + ["motion", "--no-plots", "-q", "--force", str(deck)], capture_output=True,
                                  text=True)
-            best = min(best, time.perf_counter() - t0)
+            times.append(time.perf_counter() - t0)
             if res.returncode:
                 print(f"otecdyn motion failed: {res.stderr.strip()}")
                 return
-        print(f"`otecdyn motion` (100 elements, 200 frequencies, 5 headings, drag iterated): {best:.2f} s wall, "
+        # the median as well as the best: a fresh process's first touch of memory varies a lot on
+        # the shared VMs (a 20 MB temporary 8-80 ms)
+        print(f"`otecdyn motion` (100 elements, 200 frequencies, 5 headings, drag iterated): "
+              f"{min(times):.2f} s wall best, {np.median(times):.2f} s median of {len(times)}, "
               f"of which {start_up:.2f} s is Python start-up and imports (otecdyn.cli, .deck, .stages.motion)")
 
 
