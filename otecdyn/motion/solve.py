@@ -20,7 +20,8 @@ not depend on heading.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+import weakref
+from dataclasses import dataclass, field
 from typing import Literal
 
 import numpy as np
@@ -181,6 +182,9 @@ class BandLayout:
     col: np.ndarray
     kl: int
     ku: int
+    checked: dict = field(default_factory=dict, compare=False, repr=False)
+    """Block key -> weak reference to the block array last found inside the pattern: a block
+    that is the very same array (a linearization pass reuses its fixed blocks) is not re-checked."""
 
     @property
     def size(self) -> int:
@@ -225,7 +229,9 @@ def band_layout(system: System) -> BandLayout:
     row, col = new_of[row], new_of[col]
     kl = int(max(np.max(row - col, initial=0), 0))
     ku = int(max(np.max(col - row, initial=0), 0))
-    return BandLayout(perm, tuple(entries), tuple(outside), row, col, kl, ku)
+    layout = BandLayout(perm, tuple(entries), tuple(outside), row, col, kl, ku)
+    layout.checked.update((key, weakref.ref(blk)) for key, blk in system.Z.items())
+    return layout
 
 
 _LAYOUTS: dict[tuple, BandLayout] = {}
@@ -240,8 +246,14 @@ def _structure(system: System) -> tuple:
 def _gather(layout: BandLayout, system: System) -> np.ndarray | None:
     """The values of Z at `layout`'s pattern [nw, nz, nnz], or None if Z has an entry outside it
     above its round-off bound."""
-    if any(np.any(np.abs(system.Z[key][:, :, r, c]) > bound) for key, r, c, bound in layout.outside):
-        return None
+    for key, r, c, bound in layout.outside:
+        blk = system.Z[key]
+        ref = layout.checked.get(key)
+        if ref is not None and ref() is blk:
+            continue
+        if np.any(np.abs(blk[:, :, r, c]) > bound):
+            return None
+        layout.checked[key] = weakref.ref(blk)
     return np.concatenate([system.Z[key][:, :, r, c] for key, r, c in layout.entries], axis=-1)
 
 
