@@ -2,6 +2,8 @@
 
 Times (best of 5) of
   * assembly (all frequencies and headings at once),
+  * the banded LU (the default: RCM-renumbered scalar band, LAPACK zgbsv on 16 frequencies a call,
+    partial pivoting; the pin multipliers have zero diagonals),
   * the batched block-tridiagonal LU (exact pin constraints by Lagrange multipliers, merged into the
     later body's block: 10 blocks of 6-9 DOFs),
   * the batched dense LU of the same assembled matrix (numpy.linalg.solve over the frequency axis),
@@ -16,6 +18,7 @@ import time
 import numpy as np
 
 from otecdyn.motion import Constraint, End, RigidBody, assemble, solve_block_banded, solve_dense
+from otecdyn.motion.solve import band_layout, solve_banded
 from otecdyn.structure.members import PIN
 from otecdyn.structure.transforms import transform
 
@@ -64,6 +67,8 @@ def run(nbody: int, repeat: int) -> None:
     comps = chain(nbody, omega, beta)
     t_asm, system = best(lambda: assemble(comps, omega, beta), repeat)
     t_band, x_band = best(lambda: solve_block_banded(system), repeat)
+    layout = band_layout(system)
+    t_lapack, x_lapack = best(lambda: solve_banded(system, layout), repeat)
     t_dense, x_dense = best(lambda: solve_dense(system), repeat)
     Z, F = system.dense()
 
@@ -74,16 +79,19 @@ def run(nbody: int, repeat: int) -> None:
         return x
 
     t_loop, x_loop = best(loop, repeat)
-    err = max(np.abs(x_band - x_loop).max(), np.abs(x_dense - x_loop).max()) / np.abs(x_loop).max()
+    err = max(np.abs(x_band - x_loop).max(), np.abs(x_dense - x_loop).max(),
+              np.abs(x_lapack - x_loop).max()) / np.abs(x_loop).max()
     n = Z.shape[-1]
     print(f"chain of {nbody} pin-jointed bodies: {n} unknowns ({6 * nbody} DOFs + {3 * (nbody - 1)} multipliers), "
           f"{omega.size} frequencies x {beta.size} headings, block bandwidth {system.bandwidth}")
     print(f"  assembly                         {t_asm * 1e3:8.2f} ms")
+    print(f"  banded LU (zgbsv, kl={layout.kl}, ku={layout.ku})   {t_lapack * 1e3:8.2f} ms")
     print(f"  batched block-tridiagonal LU     {t_band * 1e3:8.2f} ms")
     print(f"  batched dense LU                 {t_dense * 1e3:8.2f} ms")
     print(f"  per-frequency dense numpy loop   {t_loop * 1e3:8.2f} ms")
     print(f"  ratio loop / block LU            {t_loop / t_band:8.2f}")
     print(f"  ratio batched dense / block LU   {t_dense / t_band:8.2f}")
+    print(f"  ratio block LU / banded LU       {t_band / t_lapack:8.2f}")
     print(f"  max relative difference          {err:8.1e}")
 
 
