@@ -28,14 +28,18 @@ An amplitude-dependent component (non-linear spring, quadratic drag) also has
     a new estimate from the current solution ``response.x[group] [nw, nbeta, size]``; use
     ``response.sea.level(transfer)`` to get the response amplitude in regular waves
     (a |X|, per frequency and heading, shape [nw, nbeta, ...]) or the RMS over the sea state
-    in random seas (shape [1, 1, ...]); ``response.sea.kind`` is "regular" or "random".
+    in random seas (shape [1, 1, ...]); ``response.sea.kind`` is "regular" or "random";
+``state_blocks(omega, wave_direction, state) -> list[Blocks]`` (optional)
+    the state-dependent contributions alone, ``blocks(.., None)`` being the rest: the loop then
+    assembles the rest once (the pipe's drag damping and drag force are its state blocks).
 
 Assembly and solution
 ---------------------
 :func:`assemble` builds the block system for all frequencies and headings at once;
-:func:`solve_system` solves it by a batched block-banded LU (block-tridiagonal for chains:
-ordered DOF groups, bandwidth one block) or a batched dense LU otherwise; no inverse is formed
-and nothing loops over DOFs or frequencies. :func:`solve_linearized` runs the linearization
+:func:`solve_system` solves it by a banded LU (LAPACK zgbsv on the renumbered scalar band,
+frequencies stacked on one diagonal, 16 per call) or, for small systems, a batched dense LU;
+the batched block LU (block-tridiagonal for chains, ROTEC eq. 30) on request; no inverse is
+formed. :func:`solve_linearized` runs the linearization
 loop (relaxation, tolerance, max iterations; :class:`otecdyn.errors.ConvergenceError` if it
 fails) and is also the entry point for linear systems (one pass).
 

@@ -183,3 +183,7 @@ class Linearized(Component, Protocol):
     def update_state(self, response: Response, state: np.ndarray) -> np.ndarray:
         """The new estimate of the linearized coefficients from the current response."""
         ...
+
+    # Optional: ``state_blocks(omega, wave_direction, state) -> list[Blocks]``, the
+    # state-dependent part alone, with ``blocks(omega, wave_direction, None)`` the rest; the
+    # loop then sums the rest once instead of every pass (:class:`otecdyn.motion.assemble.PassAssembler`).
