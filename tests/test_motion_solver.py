@@ -358,3 +358,29 @@ def test_round_off_couplings_do_not_merge_uncoupled_dof_sets():
     assert max(layout.kl, layout.ku) <= 3
     np.testing.assert_allclose(solve_banded(system, layout), reference(np.broadcast_to(full, (NW, NB) + full.shape[2:]),
                                                                        rhs), rtol=1e-10, atol=1e-12)
+
+
+def test_cached_layout_is_not_reused_with_the_bounds_of_a_larger_system(monkeypatch):
+    """Two systems of one structure: the first (diagonals ~1e10) makes the cached layout and its
+    round-off bounds; in the second (diagonals ~1) couplings of 1e-6 are real and must be kept."""
+    from otecdyn.motion import solve as solve_module
+    from otecdyn.motion.solve import cached_band_layout
+
+    monkeypatch.setattr(solve_module, "_LAYOUTS", {})
+    mask = (np.add.outer(np.arange(4), np.arange(4)) % 2 == 0)
+
+    def system(scale, coupling):
+        comps, _, _ = random_chain(np.random.default_rng(13), [4] * 10, [(k, k + 1) for k in range(9)])
+        for c in comps:
+            m = np.tile(mask, (c.Z.shape[-1] // 4,) * 2)
+            object.__setattr__(c, "Z", scale * (c.Z * m + coupling * (~m)))
+        return assemble(comps, np.linspace(0.1, 1, NW), np.zeros(NB))
+
+    big = system(1e10, 0.0)
+    first = cached_band_layout(big)
+    small = system(1.0, 1e-6)
+    full, rhs = small.dense()
+    x = solve_system(small)
+    np.testing.assert_allclose(np.concatenate([x[f"n{k}"] for k in range(10)], axis=-1),
+                               reference(np.broadcast_to(full, (NW, NB) + full.shape[2:]), rhs), rtol=1e-10, atol=1e-14)
+    assert first.diagonal[0].min() > 1e9 and cached_band_layout(small) is not first

@@ -182,6 +182,9 @@ class BandLayout:
     col: np.ndarray
     kl: int
     ku: int
+    diagonal: tuple[np.ndarray, ...] = ()
+    """Largest |z_ii| over frequencies and headings, per solver block, when the layout was made
+    (the round-off bounds scale with them)."""
     checked: dict = field(default_factory=dict, compare=False, repr=False)
     """Block key -> weak reference to the block array last found inside the pattern: a block
     that is the very same array (a linearization pass reuses its fixed blocks) is not re-checked."""
@@ -197,6 +200,12 @@ ROUND_OFF = 1e-14
 the band pattern, so that it does not merge DOF sets that are uncoupled."""
 
 
+def _diagonal_maxima(system: System) -> list[np.ndarray]:
+    """max |z_ii| over frequencies and headings, per solver block."""
+    return [np.abs(np.diagonal(system.Z[(k, k)], axis1=-2, axis2=-1)).max(axis=(0, 1))
+            for k in range(len(system.F))]
+
+
 def band_layout(system: System) -> BandLayout:
     """Scalar non-zero pattern of Z (any frequency, any heading), renumbered for a narrow band.
 
@@ -209,7 +218,7 @@ def band_layout(system: System) -> BandLayout:
     sizes = system.block_sizes
     offs = np.concatenate([[0], np.cumsum(sizes)])
     n = int(offs[-1])
-    diag = [np.abs(np.diagonal(system.Z[(k, k)], axis1=-2, axis2=-1)).max(axis=(0, 1)) for k in range(len(sizes))]
+    diag = _diagonal_maxima(system)
     entries, outside, rows, cols = [], [], [], []
     for key, blk in system.Z.items():
         bound = ROUND_OFF * np.sqrt(np.outer(diag[key[0]], diag[key[1]]))
@@ -229,7 +238,7 @@ def band_layout(system: System) -> BandLayout:
     row, col = new_of[row], new_of[col]
     kl = int(max(np.max(row - col, initial=0), 0))
     ku = int(max(np.max(col - row, initial=0), 0))
-    layout = BandLayout(perm, tuple(entries), tuple(outside), row, col, kl, ku)
+    layout = BandLayout(perm, tuple(entries), tuple(outside), row, col, kl, ku, tuple(diag))
     layout.checked.update((key, weakref.ref(blk)) for key, blk in system.Z.items())
     return layout
 
@@ -245,7 +254,15 @@ def _structure(system: System) -> tuple:
 
 def _gather(layout: BandLayout, system: System) -> np.ndarray | None:
     """The values of Z at `layout`'s pattern [nw, nz, nnz], or None if Z has an entry outside it
-    above its round-off bound."""
+    above its round-off bound, or if a diagonal has shrunk below half of what the bounds were
+    made with (a differently scaled system of the same structure: the bounds would be too loose).
+
+    Z's blocks are never modified in place once assembled; a block that is the same array as
+    when last checked is not checked again.
+    """
+    if layout.outside and any(np.any(now < 0.5 * then) for now, then in zip(_diagonal_maxima(system),
+                                                                             layout.diagonal)):
+        return None
     for key, r, c, bound in layout.outside:
         blk = system.Z[key]
         ref = layout.checked.get(key)
