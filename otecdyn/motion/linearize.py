@@ -135,7 +135,8 @@ def solve_linearized(components: Sequence[Any], omega: np.ndarray, wave_directio
         f"the linearization of {names} did not converge in {settings.max_iterations} iterations: "
         f"last relative change {history[-1]:.3g} > tolerance {settings.tolerance:g} "
         f"(changes: {', '.join(f'{h:.2g}' for h in history[-5:])}); raise "
-        f"[analysis.iteration].max_iterations or lower relaxation (now {settings.relaxation:g})")
+        f"[analysis.iteration].max_iterations or lower relaxation (now {settings.relaxation:g}"
+        f"{', acceleration ' + settings.acceleration if settings.acceleration != 'none' else ''})")
 
 
 class AndersonMixer:
