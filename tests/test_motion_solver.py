@@ -384,3 +384,27 @@ def test_cached_layout_is_not_reused_with_the_bounds_of_a_larger_system(monkeypa
     np.testing.assert_allclose(np.concatenate([x[f"n{k}"] for k in range(10)], axis=-1),
                                reference(np.broadcast_to(full, (NW, NB) + full.shape[2:]), rhs), rtol=1e-10, atol=1e-14)
     assert first.diagonal[0].min() > 1e9 and cached_band_layout(small) is not first
+
+
+@pytest.mark.parametrize("damping", [0.0, 1e-12])
+def test_coupling_that_matters_only_at_a_resonance_is_kept(damping, monkeypatch):
+    """A chain of undamped (or barely damped) one-DOF nodes z = 1 - w^2 with couplings 5e-13:
+    tiny against the diagonal at most frequencies, but the whole story at w = 1 where the
+    diagonal vanishes. The round-off rule is per frequency, so the banded solve must agree with
+    the dense one there (found by an independent review of the banded solver)."""
+    from otecdyn.motion import solve as solve_module
+
+    monkeypatch.setattr(solve_module, "_LAYOUTS", {})
+    omega = np.array([0.5, 1.0, 3.0, 10.0])
+    n = 30
+    comps = [Node(f"n{k}", (1 - omega**2 + 1j * damping * omega)[:, None, None].astype(complex),
+                  np.ones((omega.size, 1, 1), complex)) for k in range(n)]
+    link = np.zeros((omega.size, 2, 2), complex)
+    link[:, 0, 1] = link[:, 1, 0] = 5e-13
+    comps += [Coupler(f"c{k}", f"n{k}", f"n{k + 1}", link) for k in range(n - 1)]
+    system = assemble(comps, omega, np.zeros(1))
+    x = solve_system(system)
+    full, rhs = system.dense()
+    ref = np.stack([np.linalg.solve(full[w, 0], rhs[w, 0]) for w in range(omega.size)])[:, None]
+    got = np.concatenate([x[f"n{k}"] for k in range(n)], axis=-1)
+    np.testing.assert_allclose(got, ref, rtol=1e-9, atol=1e-12 * np.abs(ref).max())

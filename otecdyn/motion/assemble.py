@@ -241,6 +241,8 @@ def _finish(Z: dict, F: list, lay: _Layout, omega: np.ndarray, wave_direction: n
     for k in range(len(lay.sizes)):
         if (k, k) not in Z:
             raise ComputationError(f"DOF group(s) {lay.block_groups[k]} have no diagonal block: nothing restrains them")
+    for v in Z.values():  # blocks are shared between linearization passes and checked by identity
+        v.flags.writeable = False
     return System(omega, wave_direction, lay.groups, lay.block_groups, lay.place, Z, F)
 
 

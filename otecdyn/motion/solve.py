@@ -167,8 +167,8 @@ class BandLayout:
     entries
         (block key, local rows, local columns) of the non-zeros of each block, in gather order.
     outside
-        (block key, local rows, local columns, round-off bound) of each block's entries outside
-        the pattern (checked against the bound before a cached layout is reused).
+        (block key, local rows, local columns) of each block's entries outside the pattern
+        (checked against their round-off bound before a cached layout is reused).
     row, col
         Renumbered row and column of every gathered non-zero.
     kl, ku
@@ -177,14 +177,14 @@ class BandLayout:
 
     perm: np.ndarray
     entries: tuple[tuple[tuple[int, int], np.ndarray, np.ndarray], ...]
-    outside: tuple[tuple[tuple[int, int], np.ndarray, np.ndarray, np.ndarray], ...]
+    outside: tuple[tuple[tuple[int, int], np.ndarray, np.ndarray], ...]
     row: np.ndarray
     col: np.ndarray
     kl: int
     ku: int
     diagonal: tuple[np.ndarray, ...] = ()
-    """Largest |z_ii| over frequencies and headings, per solver block, when the layout was made
-    (the round-off bounds scale with them)."""
+    """|z_ii| [nw, nz, n_k] per solver block when the layout was made (the round-off bounds
+    scale with them)."""
     checked: dict = field(default_factory=dict, compare=False, repr=False)
     """Block key -> weak reference to the block array last found inside the pattern: a block
     that is the very same array (a linearization pass reuses its fixed blocks) is not re-checked."""
@@ -195,22 +195,27 @@ class BandLayout:
 
 
 ROUND_OFF = 1e-14
-"""An entry z_ij of Z below ROUND_OFF sqrt(max|z_ii| max|z_jj|) at every frequency is round-off
-(a strip-theory hull's sway-heave term comes out at 1e-22 of its diagonal) and is left out of
-the band pattern, so that it does not merge DOF sets that are uncoupled."""
+"""An entry z_ij of Z with |z_ij(w)| <= ROUND_OFF sqrt(|z_ii(w)| |z_jj(w)|) at every frequency w
+(and heading) is round-off (a strip-theory hull's sway-heave term comes out at 1e-22 of its
+diagonal) and is left out of the band pattern, so that it does not merge DOF sets that are
+uncoupled. The test is per frequency: near a resonance, where |z_ii(w)| is small, a coupling
+keeps its place. A row or column with a zero diagonal (a multiplier) keeps every non-zero."""
 
 
-def _diagonal_maxima(system: System) -> list[np.ndarray]:
-    """max |z_ii| over frequencies and headings, per solver block."""
-    return [np.abs(np.diagonal(system.Z[(k, k)], axis1=-2, axis2=-1)).max(axis=(0, 1))
-            for k in range(len(system.F))]
+def _diagonals(system: System) -> list[np.ndarray]:
+    """|z_ii| per solver block, [nw, nz, n_k]."""
+    return [np.abs(np.diagonal(system.Z[(k, k)], axis1=-2, axis2=-1)) for k in range(len(system.F))]
+
+
+def _round_off(blk: np.ndarray, d_row: np.ndarray, d_col: np.ndarray) -> np.ndarray:
+    """[nw, nz, a, b] True where an entry is above its round-off bound (:data:`ROUND_OFF`)."""
+    return np.abs(blk) > ROUND_OFF * np.sqrt(d_row[..., :, None] * d_col[..., None, :])
 
 
 def band_layout(system: System) -> BandLayout:
     """Scalar non-zero pattern of Z (any frequency, any heading), renumbered for a narrow band.
 
-    Entries below the :data:`ROUND_OFF` bound are not in the pattern (treated as zero);
-    entries of multiplier rows and columns (zero diagonal) are kept whenever they are non-zero.
+    Entries at the :data:`ROUND_OFF` level at every frequency are not in the pattern.
     """
     from scipy.sparse import coo_matrix
     from scipy.sparse.csgraph import reverse_cuthill_mckee
@@ -218,16 +223,14 @@ def band_layout(system: System) -> BandLayout:
     sizes = system.block_sizes
     offs = np.concatenate([[0], np.cumsum(sizes)])
     n = int(offs[-1])
-    diag = _diagonal_maxima(system)
+    diag = _diagonals(system)
     entries, outside, rows, cols = [], [], [], []
     for key, blk in system.Z.items():
-        bound = ROUND_OFF * np.sqrt(np.outer(diag[key[0]], diag[key[1]]))
-        pattern = np.any(np.abs(blk) > bound, axis=(0, 1))
+        pattern = np.any(_round_off(blk, diag[key[0]], diag[key[1]]), axis=(0, 1))
         r, c = np.nonzero(pattern)
         entries.append((key, r, c))
         if not pattern.all():
-            ro, co = np.nonzero(~pattern)
-            outside.append((key, ro, co, bound[ro, co]))
+            outside.append((key, *np.nonzero(~pattern)))
         rows.append(offs[key[0]] + r)
         cols.append(offs[key[1]] + c)
     row, col = np.concatenate(rows), np.concatenate(cols)
@@ -253,24 +256,28 @@ def _structure(system: System) -> tuple:
 
 
 def _gather(layout: BandLayout, system: System) -> np.ndarray | None:
-    """The values of Z at `layout`'s pattern [nw, nz, nnz], or None if Z has an entry outside it
-    above its round-off bound, or if a diagonal has shrunk below half of what the bounds were
-    made with (a differently scaled system of the same structure: the bounds would be too loose).
+    """The values of Z at `layout`'s pattern [nw, nz, nnz], or None if the layout does not fit Z.
 
-    Z's blocks are never modified in place once assembled; a block that is the same array as
-    when last checked is not checked again.
+    It does not fit if an entry outside the pattern is above its round-off bound with the
+    present diagonals, or if the frequency grid or a diagonal at some frequency has shrunk below
+    half of what the layout was made with (then the blocks taken as checked below could have
+    entries above 2 ROUND_OFF of the present diagonals). Z's blocks are read-only once assembled;
+    a block that is the same array as when last checked is not checked again.
     """
-    if layout.outside and any(np.any(now < 0.5 * then) for now, then in zip(_diagonal_maxima(system),
-                                                                             layout.diagonal)):
-        return None
-    for key, r, c, bound in layout.outside:
-        blk = system.Z[key]
-        ref = layout.checked.get(key)
-        if ref is not None and ref() is blk:
-            continue
-        if np.any(np.abs(blk[:, :, r, c]) > bound):
-            return None
-        layout.checked[key] = weakref.ref(blk)
+    if layout.outside:
+        now = _diagonals(system)
+        for d_now, d_then in zip(now, layout.diagonal):
+            if d_now.shape != d_then.shape or np.any(d_now < 0.5 * d_then):
+                return None
+        for key, r, c in layout.outside:
+            blk = system.Z[key]
+            ref = layout.checked.get(key)
+            if ref is not None and ref() is blk:
+                continue
+            bound = ROUND_OFF * np.sqrt(now[key[0]][..., r] * now[key[1]][..., c])
+            if np.any(np.abs(blk[:, :, r, c]) > bound):
+                return None
+            layout.checked[key] = weakref.ref(blk)
     return np.concatenate([system.Z[key][:, :, r, c] for key, r, c in layout.entries], axis=-1)
 
 
