@@ -84,3 +84,18 @@ def test_unknown_acceleration_is_refused():
     with pytest.raises(ValueError, match="acceleration"):
         solve_linearized([CubicSpringSDOF()], np.array([0.5]), np.zeros(1), IrregularSea(np.ones((1, 1))),
                          IterationSettings(acceleration="aitken"))
+
+
+def test_complex_states_are_not_held_to_a_sign():
+    """A complex coefficient may turn through any phase: a mixed step that changes the sign of its
+    imaginary part is kept (a real one with the same numbers would fall back to relaxation)."""
+    results = {}
+    for kind in (complex, float):
+        mixer = AndersonMixer(depth=2, relaxation=1.0)
+        one = np.array([1.0], kind) if kind is float else np.array([1.0 + 1.0j])
+        x1 = mixer.step({"s": one}, {"s": 0.5 * one}, change=0.5)
+        x2 = mixer.step(x1, {"s": 0.01 * one}, change=0.49)
+        results[kind] = (x2["s"], len(mixer.dg))
+    assert results[float][1] == 0 and results[complex][1] == 1  # restarted / kept its history
+    np.testing.assert_allclose(results[float][0], [0.01])           # the relaxed step
+    assert results[complex][0][0].real < 0 and results[complex][0][0].imag < 0  # the extrapolation

@@ -139,12 +139,21 @@ def solve_linearized(components: Sequence[Any], omega: np.ndarray, wave_directio
         f"{', acceleration ' + settings.acceleration if settings.acceleration != 'none' else ''})")
 
 
+RESTART_GROWTH = 2.0
+"""The mixing restarts from a plain relaxed step when a pass's relative change exceeds this
+multiple of the previous one. Mixed steps are not monotone: restarting on any growth (factor 1)
+cost up to 5x the passes on hard linear test maps (spectral radius 0.9, 6 unknowns), never
+restarting lost the guard against a mixing that diverges; the sample decks converge in the same
+number of passes with 1, 2 or 10."""
+
+
 class AndersonMixer:
     """Anderson mixing of the linearized coefficients (Anderson 1965; damped by the relaxation r).
 
     The states of all components are flattened into one real vector x (complex states as
     real and imaginary parts); weights 1 / max(|x|, 1e-6 max|x|) from the first estimate make
-    the least squares relative, like :func:`relative_change`.
+    the least squares relative, like :func:`relative_change`. The sign safeguard applies to
+    real states (coefficients that must not change sign); complex ones have no sign to keep.
     """
 
     def __init__(self, depth: int, relaxation: float):
@@ -165,6 +174,12 @@ class AndersonMixer:
             parts.append(np.concatenate([v.real.ravel(), v.imag.ravel()]) if np.iscomplexobj(v)
                          else v.astype(float).ravel())
         return np.concatenate(parts)
+
+    @staticmethod
+    def _signed(states: dict[str, np.ndarray]) -> np.ndarray:
+        """True for the entries of :meth:`_flat` that come from real states."""
+        return np.concatenate([np.zeros(2 * np.size(v), bool) if np.iscomplexobj(v) else np.ones(np.size(v), bool)
+                               for v in states.values()])
 
     @staticmethod
     def _unflat(vec: np.ndarray, like: dict[str, np.ndarray]) -> dict[str, np.ndarray]:
@@ -196,7 +211,7 @@ class AndersonMixer:
             self.dx.append(x - self.x_prev)
             self.dg.append(g - self.g_prev)
             del self.dx[:-self.depth or len(self.dx)], self.dg[:-self.depth or len(self.dg)]
-        if change > self.change_prev:  # the mixing made things worse: start again from plain relaxation
+        if change > RESTART_GROWTH * self.change_prev:  # the mixing made things worse: start again
             self.restart()
         self.x_prev, self.g_prev, self.change_prev = x, g, change
         plain = x + self.r * g
@@ -207,7 +222,7 @@ class AndersonMixer:
             gamma = np.linalg.lstsq(self.weight[:, None] * dG, self.weight * g, rcond=1e-10)[0]
             new = plain - (dX + self.r * dG) @ gamma
             new = np.where(plain == 0.0, 0.0, new)
-            if not np.all(np.isfinite(new)) or np.any(new * plain < 0.0):
+            if not np.all(np.isfinite(new)) or np.any((new * plain < 0.0) & self._signed(states)):
                 self.restart()
                 new = plain
         return self._unflat(new, states)
