@@ -13,9 +13,10 @@ first estimate so that the least squares measures relative changes as the stoppi
     x_{k+1} = x_k + r g_k - (dX + r dG) gamma,   gamma = argmin || W (g_k - dG gamma) ||
 
 with g = update - state and dX, dG the last m differences of states and of g. A step that would
-flip the sign of a coefficient against the relaxed step (a negative drag or spring coefficient)
-or follows a growing change is replaced by the plain relaxed step and the history restarts, so
-the loop never does worse than plain relaxation for long. The converged answer is the same fixed
+flip the sign of a real coefficient against the relaxed step (a negative drag or spring
+coefficient), or follows a change more than twice the previous one, is replaced by the plain
+relaxed step and the history restarts, so the loop never does worse than plain relaxation for
+long. The converged answer is the same fixed
 point; only the number of passes changes.
 """
 
