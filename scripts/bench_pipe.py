@@ -2,7 +2,8 @@
 
 1. Platform + 100-element pipe, 200 frequencies, 5 headings (a short-crested sea spread over
    them), quadratic drag iterated to convergence: wall time of the whole motion solve
-   (components, assembly, block-tridiagonal solves, linearization loop).
+   (components, assembly, banded solves, linearization loop), and in the same run the ratio to
+   the first landing's algorithm (block Thomas LU, plain relaxation).
 2. The same through the command line: `otecdyn motion` on a generated deck (box barge from the
    hydro stage, run once before the timing; spreading cos-2s over the 5 headings), best and
    median of 7 fresh processes.
@@ -76,6 +77,16 @@ def main() -> None:
         best = min(best, time.perf_counter() - t0)
     print(f"platform + 100-element pipe, 200 frequencies, 5 headings, drag iterated: "
           f"{best:.2f} s ({sol.iterations} iterations, {best / sol.iterations * 1e3:.0f} ms each)")
+    # the first landing's algorithm in the same run: block Thomas LU, plain relaxation
+    old = np.inf
+    for _ in range(3):
+        t0 = time.perf_counter()
+        comps = [platform(omega, beta)] + pipe_components(100)
+        ref = solve_linearized(comps, omega, beta, sea(omega, beta),
+                               IterationSettings(relaxation=0.8, acceleration="none"), method="block")
+        old = min(old, time.perf_counter() - t0)
+    print(f"  the same with the block LU and plain relaxation: {old:.2f} s ({ref.iterations} iterations): "
+          f"ratio {old / best:.2f}")
     cli_timing()
     print("elements  one assemble + solve [s]  per element [ms]")
     for n in (50, 100, 200, 400):
