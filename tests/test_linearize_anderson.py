@@ -1,8 +1,8 @@
 """Anderson mixing in the linearization loop (otecdyn.motion.linearize.AndersonMixer).
 
-References: D.G. Anderson (1965), J. ACM 12, 547 (the method); F.A. Potra & H. Engler (2013),
-"A characterization of the behavior of the Anderson acceleration on linear problems", Linear
-Algebra Appl. (arXiv:1102.0796), abstract: on a linear problem, Anderson acceleration that does
+References: D.G. Anderson (1965, for nonlinear integral equations: the method); F.A. Potra &
+H. Engler, "A characterization of the behavior of the Anderson acceleration on linear problems"
+(arXiv:1102.0796), abstract: on a linear problem, Anderson acceleration that does
 not stagnate up to the grade n of the initial residual reaches the exact solution, and is
 essentially equivalent to GMRES up to there. So a linear fixed-point map x = A x + b of
 dimension n, mixed with full history, is solved after n + 1 evaluations.

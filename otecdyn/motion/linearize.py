@@ -6,8 +6,8 @@ regular waves, RMS over the sea state in random seas), relax
 ``state = (1 - r) state_old + r state_new`` (r = 0.5 is Paulling's average of assumed and computed
 values) and repeat until the largest relative change of any coefficient is below the tolerance.
 
-Acceleration (default): Anderson mixing of depth m (D.G. Anderson 1965, J. ACM 12; on linear
-maps it is essentially GMRES, Potra & Engler 2013) over all coefficients, each weighted by its
+Acceleration (default): Anderson mixing of depth m (D.G. Anderson 1965; on linear maps it is
+essentially GMRES, Potra & Engler, arXiv:1102.0796) over all coefficients, each weighted by its
 first estimate so that the least squares measures relative changes as the stopping test does:
 
     x_{k+1} = x_k + r g_k - (dX + r dG) gamma,   gamma = argmin || W (g_k - dG gamma) ||
