@@ -1,12 +1,12 @@
-"""Solvers for the assembled block system, batched or looped over frequency at LAPACK speed.
+"""Solvers for the assembled block system, over all frequencies and headings at once.
 
 * :func:`solve_banded` (the default for coupled systems): the scalar non-zero pattern of Z
   (union over frequencies and headings) is renumbered by reverse Cuthill-McKee, which also
   separates uncoupled DOF sets (a symmetric platform with a vertical pipe: surge-heave-pitch and
   the bending in x-z from sway-roll-yaw and the bending in y-z), and the bands of 16
   frequencies at a time, stacked along one diagonal, are solved by one LAPACK zgbsv call: LU
-  with partial pivoting across the whole band. A platform with a 100-element pipe has half-bandwidth 3 after
-  renumbering instead of 11 in node order.
+  with partial pivoting across the whole band. A platform with a 100-element pipe has
+  half-bandwidth 3 after renumbering instead of 11 in node order.
 * :func:`solve_block_banded` / :func:`solve_block_tridiagonal`: block Gaussian elimination
   (pivoting inside diagonal blocks only) batched over frequency with numpy, the loop running
   over block rows; p = 1 is the block Thomas algorithm of ROTEC eq. 30. Kept as method
