@@ -99,3 +99,11 @@ def test_complex_states_are_not_held_to_a_sign():
     assert results[float][1] == 0 and results[complex][1] == 1  # restarted / kept its history
     np.testing.assert_allclose(results[float][0], [0.01])           # the relaxed step
     assert results[complex][0][0].real < 0 and results[complex][0][0].imag < 0  # the extrapolation
+
+
+def test_every_pass_is_reported():
+    seen = []
+    sol = solve_linearized([CubicSpringSDOF()], np.linspace(0.2, 0.6, 5), np.zeros(1), IrregularSea(np.full((5, 1), 0.1)),
+                           IterationSettings(tolerance=1e-10), on_pass=lambda it, change: seen.append((it, change)))
+    assert [it for it, _ in seen] == list(range(1, sol.iterations + 1))
+    assert [c for _, c in seen] == list(sol.history)

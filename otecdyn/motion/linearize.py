@@ -22,7 +22,7 @@ point; only the number of passes changes.
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -91,8 +91,11 @@ def relative_change(new: np.ndarray, old: np.ndarray) -> float:
 
 def solve_linearized(components: Sequence[Any], omega: np.ndarray, wave_direction: np.ndarray,
                      sea: Sea, settings: IterationSettings = IterationSettings(),
-                     method: Method = "auto") -> MotionSolution:
+                     method: Method = "auto", on_pass: Callable[[int, float], None] | None = None
+                     ) -> MotionSolution:
     """Solve the system of `components`, iterating the amplitude-dependent ones to convergence.
+
+    `on_pass(iteration, change)` is called after every pass of the loop (a progress report).
 
     Raises
     ------
@@ -120,10 +123,12 @@ def solve_linearized(components: Sequence[Any], omega: np.ndarray, wave_directio
         estimates = {c.name: np.asarray(c.update_state(response, states[c.name])) for c in nonlinear}
         change = max(relative_change(estimates[n], states[n]) for n in states)
         history.append(change)
+        if on_pass is not None:
+            on_pass(it, change)
         if change < settings.tolerance:
             if method != "dense" and not solution_ok(system, x, method):
                 # an inaccurate block LU (a near-singular pivot block): redo the loop densely
-                return solve_linearized(components, omega, wave_direction, sea, settings, "dense")
+                return solve_linearized(components, omega, wave_direction, sea, settings, "dense", on_pass)
             # The coefficients used for x are the ones that reproduce themselves: keep them.
             return MotionSolution(x, states, it, tuple(history), system)
         if mixer is None:

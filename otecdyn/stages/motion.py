@@ -277,7 +277,9 @@ def run(deck, ctx) -> Path:
     it = deck.analysis.iteration
     settings = IterationSettings(it.max_iterations, it.tolerance, it.relaxation, it.acceleration, it.history)
     ctx.say(f"motion: {len(comps)} components, {omega.size} frequencies x {beta.size} headings")
-    solution = solve_linearized(comps, omega, beta, sea, settings)
+    solution = solve_linearized(comps, omega, beta, sea, settings,
+                                on_pass=lambda it, change: ctx.say(f"motion: linearization pass {it}: "
+                                                                   f"relative change {change:.2g}"))
     for name, x in solution.x.items():
         if not np.all(np.isfinite(x)):
             raise ComputationError(f"motion: non-finite response of {name}")
