@@ -186,6 +186,9 @@ class BandLayout:
     """|z_ii| [nw, nz, n_k] per solver block when the layout was made (the round-off bounds
     scale with them)."""
     checked: dict = field(default_factory=dict, compare=False, repr=False)
+    pieces: dict = field(default_factory=dict, compare=False, repr=False)
+    """Block key -> (weak reference to the block, its gathered values): unchanged blocks of the
+    next pass are not gathered again."""
     """Block key -> weak reference to the block array last found inside the pattern: a block
     that is the very same array (a linearization pass reuses its fixed blocks) is not re-checked."""
 
@@ -278,7 +281,15 @@ def _gather(layout: BandLayout, system: System) -> np.ndarray | None:
             if np.any(np.abs(blk[:, :, r, c]) > bound):
                 return None
             layout.checked[key] = weakref.ref(blk)
-    return np.concatenate([system.Z[key][:, :, r, c] for key, r, c in layout.entries], axis=-1)
+    parts = []
+    for key, r, c in layout.entries:
+        blk = system.Z[key]
+        kept = layout.pieces.get(key)
+        if kept is None or kept[0]() is not blk:
+            kept = (weakref.ref(blk), blk[:, :, r, c])
+            layout.pieces[key] = kept
+        parts.append(kept[1])
+    return np.concatenate(parts, axis=-1)
 
 
 def cached_band_layout(system: System) -> BandLayout:
