@@ -155,8 +155,9 @@ def cli_timing() -> None:
             subprocess.run([sys.executable, "-c", "import otecdyn.cli, otecdyn.deck, otecdyn.stages.motion"],
                            capture_output=True, check=True)
             start_up = min(start_up, time.perf_counter() - t0)
-        times = []
+        times, probes = [], []
         for _ in range(7):
+            probes.append(machine_probe())
             t0 = time.perf_counter()
             res = subprocess.run(run + ["motion", "--no-plots", "-q", "--force", str(deck)], capture_output=True,
                                  text=True)
@@ -169,6 +170,18 @@ def cli_timing() -> None:
         print(f"`otecdyn motion` (100 elements, 200 frequencies, 5 headings, drag iterated): "
               f"{min(times):.2f} s wall best, {np.median(times):.2f} s median of {len(times)}, "
               f"of which {start_up:.2f} s is Python start-up and imports (otecdyn.cli, .deck, .stages.motion)")
+        print(f"  machine probe before each run (20 products of 400x400 matrices + a fresh 24 MB array; "
+              f"~35 ms on a quiet host): {min(probes) * 1e3:.0f}-{max(probes) * 1e3:.0f} ms")
+
+
+def machine_probe() -> float:
+    """Seconds of a fixed numpy workload: tells a quiet host from a busy one next to the timings."""
+    a = np.random.default_rng(0).random((400, 400))
+    t0 = time.perf_counter()
+    for _ in range(20):
+        a @ a
+    np.ones(3_000_000)[:] = 2.0
+    return time.perf_counter() - t0
 
 
 if __name__ == "__main__":
