@@ -14,7 +14,6 @@ import pytest
 from otecdyn.errors import ComputationError, ConvergenceError
 from otecdyn.motion import (Blocks, DofGroup, IrregularSea, IterationSettings, RegularSea, assemble,
                             solve_block_banded, solve_dense, solve_linearized, solve_system)
-from otecdyn.motion.solve import solve_block_tridiagonal
 
 NW, NB = 7, 3
 
@@ -87,14 +86,15 @@ def test_block_tridiagonal_chain_equals_dense_reference(heading_dependent):
 
 
 @pytest.mark.parametrize("heading_dependent", [False, True])
-def test_stacked_block_thomas_equals_dense_reference(heading_dependent):
-    """Equal blocks in a chain (platform + pipe nodes): the stacked Thomas path of ROTEC eq. 30."""
+def test_chain_of_equal_blocks_equals_dense_reference(heading_dependent):
+    """Equal blocks in a chain (platform + pipe nodes): block Thomas (ROTEC eq. 30) and the default."""
     rng = np.random.default_rng(4)
     comps, full, rhs = random_chain(rng, [6] * 9, [(k, k + 1) for k in range(8)], heading_dependent)
     system = assemble(comps, np.linspace(0.1, 1, NW), np.zeros(NB))
     ref = reference(full, rhs)
-    np.testing.assert_allclose(solve_block_tridiagonal(system), ref, rtol=1e-10, atol=1e-12)
     np.testing.assert_allclose(solve_block_banded(system), ref, rtol=1e-10, atol=1e-12)
+    x = solve_system(system)
+    np.testing.assert_allclose(np.concatenate([x[f"n{k}"] for k in range(9)], axis=-1), ref, rtol=1e-10, atol=1e-12)
 
 
 @pytest.mark.parametrize("chunk", [16, 3])
@@ -262,12 +262,11 @@ def test_singular_pivot_block_falls_back_to_the_dense_lu():
     system = assemble(comps, np.linspace(0.1, 1, NW), np.zeros(NB))
     system.Z[(0, 0)] = np.ones((NW, 1, 6, 6), complex)  # the whole pivot block, couplings included
     full[:, :, :6, :6] = 1.0
-    for raw_solver in (solve_block_banded, solve_block_tridiagonal):
-        try:
-            raw_bad = residual(system, raw_solver(system)) > 1e-8
-        except ComputationError:
-            raw_bad = True
-        assert raw_bad, raw_solver.__name__
+    try:
+        raw_bad = residual(system, solve_block_banded(system)) > 1e-8
+    except ComputationError:
+        raw_bad = True
+    assert raw_bad
     x = solve_system(system)
     ref = reference(full, rhs)
     np.testing.assert_allclose(np.concatenate([x[f"n{k}"] for k in range(4)], axis=-1), ref, rtol=1e-8, atol=1e-10)

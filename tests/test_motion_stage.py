@@ -104,18 +104,23 @@ def test_spud_with_two_bodies_is_a_deck_error(tmp_path):
         parse_deck(DECK.replace('kind = "pin"', 'kind = "spud"'), "twin.toml", tmp_path)
 
 
-def test_slack_catenary_is_a_deck_error(tmp_path):
-    text = DECK + """
+def catenary_member(anchor: str, length: float) -> str:
+    """A [[members]] catenary from body a's fairlead (10, 16, -1) m: 500 N/m, EA 1e9 N."""
+    return f"""
 [[members]]
 name = "cat"
 kind = "catenary"
 bodies = ["a"]
 fairlead = [10.0, 16.0, -1.0]
-anchor = [60.0, 16.0, -30.0]
-length = 200.0
+anchor = {anchor}
+length = {length}
 weight_per_length = 500.0
 ea = 1e9
 """
+
+
+def test_slack_catenary_is_a_deck_error(tmp_path):
+    text = DECK + catenary_member("[60.0, 16.0, -30.0]", 200.0)
     # span 50 m, rise 29 m: a 200 m line lies on the bed beyond the fairlead (found by `otecdyn check`)
     with pytest.raises(DeckError, match=r"twin\.toml: members\[\d\]\.length = 200\.0: the line lies slack on the "
                                         r"seabed beyond the fairlead \(horizontal span 50 m, rise 29 m\): expected a "
@@ -126,17 +131,7 @@ ea = 1e9
 def test_catenary_member_is_wired_with_its_linearized_stiffness(tmp_path):
     from otecdyn.structure.catenary import CatenaryLine, body_stiffness, translational_stiffness
 
-    text = DECK + """
-[[members]]
-name = "cat"
-kind = "catenary"
-bodies = ["a"]
-fairlead = [10.0, 16.0, -1.0]
-anchor = [260.0, 16.0, -60.0]
-length = 280.0
-weight_per_length = 500.0
-ea = 1e9
-"""
+    text = DECK + catenary_member("[260.0, 16.0, -60.0]", 280.0)
     deck = parse_deck(text, "twin.toml", tmp_path)
     ctx = StageContext(deck, tmp_path / "out", quiet=True, plots=False)
     ctx.out_dir.mkdir()

@@ -193,8 +193,6 @@ def _accumulate(Z: dict, F: list, contributions: Sequence[tuple[str, Blocks]], l
         offs = np.concatenate([[0], np.cumsum(n_each)])
         n = int(offs[-1])
         z = impedance(blk, omega, name, n, broadcast=False)
-        if z is not None and _add_whole_block(Z, blk, z, lay, shared):
-            z = None  # added (one group filling its solver block: a pipe node's drag, each pass)
         if z is not None:
             if z.shape[1] not in (1, nb):
                 raise ComputationError(f"component {name!r}: heading axis of length {z.shape[1]}, expected {nb}")
@@ -226,30 +224,9 @@ def _accumulate(Z: dict, F: list, contributions: Sequence[tuple[str, Blocks]], l
             for a, ga in enumerate(blk.acts_on):
                 ia, sa = lay.place[ga]
                 if ("F", ia) in shared:
-                    shared.discard(("F", ia))
-                    if sa.start == 0 and sa.stop == lay.sizes[ia]:
-                        F[ia] = F[ia] + f[:, :, offs[a]:offs[a + 1]]  # a new array: the old one is shared
-                        continue
                     F[ia] = F[ia].copy()
+                    shared.discard(("F", ia))
                 F[ia][:, :, sa] += f[:, :, offs[a]:offs[a + 1]]
-
-
-def _add_whole_block(Z: dict, blk: Blocks, z: np.ndarray, lay: _Layout, shared: set) -> bool:
-    """Add z of a one-group contribution that fills an existing solver block as one new array.
-
-    Returns False (nothing done) for any other case, which the general path handles.
-    """
-    if len(blk.acts_on) != 1:
-        return False
-    ia, sa = lay.place[blk.acts_on[0]]
-    key = (ia, ia)
-    cur = Z.get(key)
-    if cur is None or sa.start != 0 or sa.stop != lay.sizes[ia] or z.shape[0] > cur.shape[0] \
-            or z.shape[1] > cur.shape[1]:
-        return False
-    Z[key] = cur + z  # never in place: `cur` may belong to another system
-    shared.discard(key)
-    return True
 
 
 def _finish(Z: dict, F: list, lay: _Layout, omega: np.ndarray, wave_direction: np.ndarray) -> System:

@@ -166,6 +166,7 @@ class AndersonMixer:
         self.depth = max(int(depth), 0)
         self.r = float(relaxation)
         self.weight: np.ndarray | None = None
+        self.signed: np.ndarray | None = None
         self.x_prev: np.ndarray | None = None
         self.g_prev: np.ndarray | None = None
         self.change_prev = np.inf
@@ -211,6 +212,7 @@ class AndersonMixer:
         x = self._flat(states)
         g = self._flat(estimates) - x
         if self.weight is None:
+            self.signed = self._signed(states)
             scale = np.maximum(np.abs(x), np.abs(x + g))
             self.weight = 1.0 / np.maximum(scale, 1e-6 * max(float(scale.max(initial=0.0)), 1e-300))
         if self.x_prev is not None:
@@ -228,7 +230,7 @@ class AndersonMixer:
             gamma = np.linalg.lstsq(self.weight[:, None] * dG, self.weight * g, rcond=1e-10)[0]
             new = plain - (dX + self.r * dG) @ gamma
             new = np.where(plain == 0.0, 0.0, new)
-            if not np.all(np.isfinite(new)) or np.any((new * plain < 0.0) & self._signed(states)):
+            if not np.all(np.isfinite(new)) or np.any((new * plain < 0.0) & self.signed):
                 self.restart()
                 new = plain
         return self._unflat(new, states)

@@ -7,7 +7,7 @@
   frequencies at a time, stacked along one diagonal, are solved by one LAPACK zgbsv call: LU
   with partial pivoting across the whole band. A platform with a 100-element pipe has
   half-bandwidth 3 after renumbering instead of 11 in node order.
-* :func:`solve_block_banded` / :func:`solve_block_tridiagonal`: block Gaussian elimination
+* :func:`solve_block_banded`: block Gaussian elimination
   (pivoting inside diagonal blocks only) batched over frequency with numpy, the loop running
   over block rows; p = 1 is the block Thomas algorithm of ROTEC eq. 30. Kept as method
   "block", with a residual check and the dense fallback.
@@ -52,57 +52,6 @@ def solve_dense(system: System) -> np.ndarray:
         raise ComputationError(f"the system of motion is singular at some frequency ({exc}); "
                                "is a body free in a direction with no stiffness at w -> 0?") from exc
     return _unrhs(x, columns)
-
-
-def _uniform_tridiagonal(system: System) -> bool:
-    """True for a block-tridiagonal system of equal blocks (platform + pipe nodes, a chain of bodies)."""
-    sizes = system.block_sizes
-    return system.bandwidth == 1 and len(sizes) >= 2 and all(s == sizes[0] for s in sizes)
-
-
-def solve_block_tridiagonal(system: System) -> np.ndarray:
-    """x [nw, nbeta, N] by the block Thomas algorithm (ROTEC eq. 30) on stacked equal blocks.
-
-    With D_k, L_k = Z_k,k-1, U_k = Z_k,k+1 and G_k = [V_k | y_k] = S_k^-1 [U_k | r_k - L_k y_k-1],
-    S_k = D_k - L_k V_k-1, and back substitution x_k = y_k - V_k x_k+1. The blocks are stacked
-    into [n_blocks, nw, nz, b, b] arrays once, so each block row costs one product L_k G_k-1 and
-    one batched LAPACK solve (no per-row concatenation). Same arithmetic as
-    :func:`solve_block_banded` with p = 1.
-    """
-    nblk = len(system.F)
-    b = system.block_sizes[0]
-    Z = system.Z
-    nw, nz = Z[(0, 0)].shape[:2]
-    nbeta = system.F[0].shape[1]
-    columns = nz == 1  # headings as right-hand-side columns of one factorization
-    ncol = nbeta if columns else 1
-    zero = np.zeros((nw, nz, b, b), complex)
-    # G[k] starts as [U_k | r_k] and is overwritten by S_k^-1 (...) row by row
-    G = np.empty((nblk, nw, nz, b, b + ncol), complex)
-    for k in range(nblk):
-        G[k, ..., :b] = Z.get((k, k + 1), zero)
-        G[k, ..., b:] = np.swapaxes(system.F[k], 1, 2)[:, None] if columns else system.F[k][..., None]
-    for k in range(nblk):
-        S = Z[(k, k)]
-        if k:
-            LG = Z[(k, k - 1)] @ G[k - 1] if (k, k - 1) in Z else None
-            if LG is not None:
-                S = S - LG[..., :b]
-                G[k, ..., b:] -= LG[..., b:]
-        try:
-            G[k] = np.linalg.solve(S, G[k])
-        except np.linalg.LinAlgError as exc:
-            raise ComputationError(f"singular pivot block {system.block_groups[k]} in the block LU ({exc})") from exc
-    out = np.empty((nw, nbeta, nblk, b), complex)
-    xk = G[-1, ..., b:]
-    for k in range(nblk - 1, -1, -1):
-        if k < nblk - 1:
-            xk = G[k, ..., b:] - G[k, ..., :b] @ xk
-        out[:, :, k] = np.swapaxes(xk[:, 0], 1, 2) if columns else xk[..., 0]
-    out = out.reshape(nw, nbeta, nblk * b)
-    if not np.all(np.isfinite(out)):
-        raise ComputationError("the block LU produced non-finite values (a singular or badly scaled system)")
-    return out
 
 
 def solve_block_banded(system: System) -> np.ndarray:
@@ -167,8 +116,8 @@ class BandLayout:
     entries
         (block key, local rows, local columns) of the non-zeros of each block, in gather order.
     outside
-        (block key, local rows, local columns) of each block's entries outside the pattern
-        (checked against their round-off bound before a cached layout is reused).
+        Block key -> (local rows, local columns) of its entries outside the pattern (checked
+        against their round-off bound before a cached layout is reused).
     row, col
         Renumbered row and column of every gathered non-zero.
     kl, ku
@@ -177,7 +126,7 @@ class BandLayout:
 
     perm: np.ndarray
     entries: tuple[tuple[tuple[int, int], np.ndarray, np.ndarray], ...]
-    outside: tuple[tuple[tuple[int, int], np.ndarray, np.ndarray], ...]
+    outside: dict[tuple[int, int], tuple[np.ndarray, np.ndarray]]
     row: np.ndarray
     col: np.ndarray
     kl: int
@@ -185,12 +134,10 @@ class BandLayout:
     diagonal: tuple[np.ndarray, ...] = ()
     """|z_ii| [nw, nz, n_k] per solver block when the layout was made (the round-off bounds
     scale with them)."""
-    checked: dict = field(default_factory=dict, compare=False, repr=False)
-    pieces: dict = field(default_factory=dict, compare=False, repr=False)
-    """Block key -> (weak reference to the block, its gathered values): unchanged blocks of the
-    next pass are not gathered again."""
-    """Block key -> weak reference to the block array last found inside the pattern: a block
-    that is the very same array (a linearization pass reuses its fixed blocks) is not re-checked."""
+    seen: dict = field(default_factory=dict, compare=False, repr=False)
+    """Block key -> (weak reference to the block, its values at the pattern) as last found to fit:
+    a block that is the very same array (a linearization pass reuses its fixed blocks) is neither
+    checked nor gathered again."""
 
     @property
     def size(self) -> int:
@@ -227,13 +174,13 @@ def band_layout(system: System) -> BandLayout:
     offs = np.concatenate([[0], np.cumsum(sizes)])
     n = int(offs[-1])
     diag = _diagonals(system)
-    entries, outside, rows, cols = [], [], [], []
+    entries, outside, rows, cols = [], {}, [], []
     for key, blk in system.Z.items():
         pattern = np.any(_round_off(blk, diag[key[0]], diag[key[1]]), axis=(0, 1))
         r, c = np.nonzero(pattern)
         entries.append((key, r, c))
         if not pattern.all():
-            outside.append((key, *np.nonzero(~pattern)))
+            outside[key] = np.nonzero(~pattern)
         rows.append(offs[key[0]] + r)
         cols.append(offs[key[1]] + c)
     row, col = np.concatenate(rows), np.concatenate(cols)
@@ -244,9 +191,7 @@ def band_layout(system: System) -> BandLayout:
     row, col = new_of[row], new_of[col]
     kl = int(max(np.max(row - col, initial=0), 0))
     ku = int(max(np.max(col - row, initial=0), 0))
-    layout = BandLayout(perm, tuple(entries), tuple(outside), row, col, kl, ku, tuple(diag))
-    layout.checked.update((key, weakref.ref(blk)) for key, blk in system.Z.items())
-    return layout
+    return BandLayout(perm, tuple(entries), outside, row, col, kl, ku, tuple(diag))
 
 
 _LAYOUTS: dict[tuple, BandLayout] = {}
@@ -267,27 +212,21 @@ def _gather(layout: BandLayout, system: System) -> np.ndarray | None:
     entries above 2 ROUND_OFF of the present diagonals). Z's blocks are read-only once assembled;
     a block that is the same array as when last checked is not checked again.
     """
-    if layout.outside:
-        now = _diagonals(system)
-        for d_now, d_then in zip(now, layout.diagonal):
-            if d_now.shape != d_then.shape or np.any(d_now < 0.5 * d_then):
-                return None
-        for key, r, c in layout.outside:
-            blk = system.Z[key]
-            ref = layout.checked.get(key)
-            if ref is not None and ref() is blk:
-                continue
-            bound = ROUND_OFF * np.sqrt(now[key[0]][..., r] * now[key[1]][..., c])
-            if np.any(np.abs(blk[:, :, r, c]) > bound):
-                return None
-            layout.checked[key] = weakref.ref(blk)
+    now = _diagonals(system) if layout.outside else ()
+    for d_now, d_then in zip(now, layout.diagonal):
+        if d_now.shape != d_then.shape or np.any(d_now < 0.5 * d_then):
+            return None
     parts = []
     for key, r, c in layout.entries:
         blk = system.Z[key]
-        kept = layout.pieces.get(key)
+        kept = layout.seen.get(key)
         if kept is None or kept[0]() is not blk:
+            if key in layout.outside:
+                ro, co = layout.outside[key]
+                if np.any(np.abs(blk[:, :, ro, co]) > ROUND_OFF * np.sqrt(now[key[0]][..., ro] * now[key[1]][..., co])):
+                    return None
             kept = (weakref.ref(blk), blk[:, :, r, c])
-            layout.pieces[key] = kept
+            layout.seen[key] = kept
         parts.append(kept[1])
     return np.concatenate(parts, axis=-1)
 
@@ -458,7 +397,7 @@ def solve_system(system: System, method: Method = "auto", check: bool = True) ->
         x = solve_banded(system, layout)
     elif chosen == "block":
         try:
-            x = solve_block_tridiagonal(system) if _uniform_tridiagonal(system) else solve_block_banded(system)
+            x = solve_block_banded(system)
             bad = check and residual(system, x) > RESIDUAL_LIMIT
         except ComputationError:
             bad = True

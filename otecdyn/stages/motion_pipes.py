@@ -196,26 +196,8 @@ def write(w, deck, comps, solution, omega, wave_direction, sea, bodies=()) -> No
         ends = element_end_forces(model, x, comp.inertia_fixed_end(omega, wave_direction))
         loads = section_loads(model, ends)
         stress = element_stresses(model, loads)
-        w.coord(f"{g}/node", np.arange(model.n_nodes))
-        w.coord(f"{g}/element", np.arange(model.n_elements))
-        w.coord(f"{g}/bending_axis", BENDING_AXES)
-        w.coord(f"{g}/lateral", np.array(["x", "y"]))
-        w.coord(f"{g}/stress_component", STRESS_COMPONENTS)
-        w.coord(f"{g}/omega", omega)
-        w.coord(f"{g}/wave_direction", np.asarray(wave_direction, float))
-        w.coord(f"{g}/dof", np.array(["surge", "sway", "heave", "roll", "pitch", "yaw"]))
-        w.write(f"{g}/z", model.z)
-        w.write(f"{g}/distance", model.s)
-        w.write(f"{g}/element_distance", model.element_s)
-        w.write(f"{g}/tension", model.tension)
-        w.write(f"{g}/node_rao", x)
-        w.write(f"{g}/bending_moment", loads["bending_moment"])
-        w.write(f"{g}/shear_force", loads["shear_force"])
-        w.write(f"{g}/axial_force", loads["axial_force"])
-        w.write(f"{g}/torsion", loads["torsion"])
-        w.write(f"{g}/stress", stress)
         top = att.force_on_top_node(omega, x[..., 0, :], None if att.platform is None else solution.x[att.platform])
-        w.write(f"{g}/top_force", top)
+        _write_node_rows(w, g, model, omega, wave_direction, x, loads, stress, top)
         if model.joints:
             w.coord(f"{g}/joint", np.arange(len(model.joints)))
             jl = model.joint_links
@@ -231,6 +213,28 @@ def write(w, deck, comps, solution, omega, wave_direction, sea, bodies=()) -> No
         # Natural modes: the pipe under a fixed platform, and coupled to its platform.
         if pipe.modes:
             _write_modes(w, g, comp, att, pipe.modes, bodies, omega)
+
+
+def _write_node_rows(w, g, model, omega, wave_direction, x, loads, stress, top) -> None:
+    """The rows every pipe has, continuous or segmented: the fluid nodes and elements, their
+    motions, internal loads and stresses, and the platform's force on the top."""
+    w.coord(f"{g}/node", np.arange(model.n_nodes))
+    w.coord(f"{g}/element", np.arange(model.n_elements))
+    w.coord(f"{g}/bending_axis", BENDING_AXES)
+    w.coord(f"{g}/lateral", np.array(["x", "y"]))
+    w.coord(f"{g}/stress_component", STRESS_COMPONENTS)
+    w.coord(f"{g}/omega", omega)
+    w.coord(f"{g}/wave_direction", np.asarray(wave_direction, float))
+    w.coord(f"{g}/dof", np.array(list(DOF_LABELS)))
+    w.write(f"{g}/z", model.z)
+    w.write(f"{g}/distance", model.s)
+    w.write(f"{g}/element_distance", model.element_s)
+    w.write(f"{g}/tension", model.tension)
+    w.write(f"{g}/node_rao", x)
+    for name in ("bending_moment", "shear_force", "axial_force", "torsion"):
+        w.write(f"{g}/{name}", loads[name])
+    w.write(f"{g}/stress", stress)
+    w.write(f"{g}/top_force", top)
 
 
 def _rms(sea, tf: np.ndarray) -> np.ndarray:
@@ -273,29 +277,11 @@ def _write_segmented(w, g, pipe, comp: SegmentedPipeComponent, att, solution, om
     model = sp.fluid
     r = segmented_results(comp, att, solution, omega, wave_direction)
     loads, x = r["loads"], r["node_rao"]
+    _write_node_rows(w, g, model, omega, wave_direction, x, loads, r["stress"], r["top_force"])
     w.coord(f"{g}/segment", np.arange(sp.n_segments))
-    w.coord(f"{g}/node", np.arange(model.n_nodes))
-    w.coord(f"{g}/element", np.arange(model.n_elements))
-    w.coord(f"{g}/bending_axis", BENDING_AXES)
-    w.coord(f"{g}/lateral", np.array(["x", "y"]))
-    w.coord(f"{g}/stress_component", STRESS_COMPONENTS)
-    w.coord(f"{g}/omega", omega)
-    w.coord(f"{g}/wave_direction", np.asarray(wave_direction, float))
-    w.coord(f"{g}/dof", np.array(list(DOF_LABELS)))
-    w.write(f"{g}/z", model.z)
-    w.write(f"{g}/distance", model.s)
-    w.write(f"{g}/element_distance", model.element_s)
-    w.write(f"{g}/tension", model.tension)
     w.write(f"{g}/segment_distance", sp.centroid_distance)
     w.write(f"{g}/segment_length", sp.segment_length)
     w.write(f"{g}/segment_rao", r["segment_rao"])
-    w.write(f"{g}/node_rao", x)
-    w.write(f"{g}/bending_moment", loads["bending_moment"])
-    w.write(f"{g}/shear_force", loads["shear_force"])
-    w.write(f"{g}/axial_force", loads["axial_force"])
-    w.write(f"{g}/torsion", loads["torsion"])
-    w.write(f"{g}/stress", r["stress"])
-    w.write(f"{g}/top_force", r["top_force"])
     if sp.n_joints:
         w.coord(f"{g}/joint", np.arange(sp.n_joints))
         w.coord(f"{g}/rotation_axis", np.array(["x", "y", "z"]))

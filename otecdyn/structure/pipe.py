@@ -274,8 +274,13 @@ def joint_matrices(model: PipeModel, penalty: bool = True) -> tuple[np.ndarray, 
     return k, b
 
 
-def node_mass(model: PipeModel) -> np.ndarray:
-    """Lumped 6x6 (diagonal) mass of every node incl. added and internal water, (n_nodes, 6, 6) [kg, kg m^2]."""
+def mass_per_length(model: PipeModel) -> np.ndarray:
+    """Mass per unit length of every element for the 6 DOFs (x, y, z, rx, ry, rz), (n_el, 6).
+
+    Lateral m_wall + f rho A_i + C_a rho A_o, axial m_wall + f_ax rho A_i + C_a,ax rho A_o
+    [kg/m]; rotary rho_wall I about x and y and rho_wall J about z [kg m] (internal and added
+    water carry no rotary inertia).
+    """
     p, rho = model.props, model.water_density
     a_out = np.pi / 4 * p.outer_diameter**2
     a_in = np.pi / 4 * p.inner_diameter**2
@@ -283,9 +288,12 @@ def node_mass(model: PipeModel) -> np.ndarray:
     lateral = m_wall + p.internal_water * rho * a_in + p.added_mass_coefficient * rho * a_out
     axial = m_wall + p.internal_water_axial * rho * a_in + p.axial_added_mass_coefficient * rho * a_out
     bend = p.density * p.second_moment
-    tors = p.density * p.polar_moment
-    per_len = np.stack([lateral, lateral, axial, bend, bend, tors], axis=-1)  # (n_el, 6)
-    half = 0.5 * model.element_length[:, None] * per_len
+    return np.stack([lateral, lateral, axial, bend, bend, p.density * p.polar_moment], axis=-1)
+
+
+def node_mass(model: PipeModel) -> np.ndarray:
+    """Lumped 6x6 (diagonal) mass of every node incl. added and internal water, (n_nodes, 6, 6) [kg, kg m^2]."""
+    half = 0.5 * model.element_length[:, None] * mass_per_length(model)
     diag = np.zeros((model.n_nodes, 6))
     np.add.at(diag, model.element_link, half)
     np.add.at(diag, model.element_link + 1, half)

@@ -35,7 +35,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from otecdyn.structure.pipe import PENALTY, Joint, PipeModel, PipeProperties, build_pipe, mesh
+from otecdyn.structure.pipe import PENALTY, Joint, PipeModel, PipeProperties, build_pipe, mass_per_length, mesh
 
 _GAUSS_XI, _GAUSS_W = np.polynomial.legendre.leggauss(3)
 _GAUSS_XI = 0.5 * (_GAUSS_XI + 1.0)
@@ -179,20 +179,12 @@ def rigid_penalty(sp: SegmentedPipe) -> np.ndarray:
 def segment_mass(sp: SegmentedPipe) -> np.ndarray:
     """6x6 mass of every segment about its G incl. internal and added water, (n_segments, 6, 6) [kg, kg m, kg m^2].
 
-    Per unit length (as :func:`otecdyn.structure.pipe.node_mass`): lateral m_wall + f rho A_i +
-    C_a rho A_o, axial m_wall + f_ax rho A_i + C_a,ax rho A_o, rotary rho_wall I (bending) and
-    rho_wall J (torsion); integrated exactly, M = int [L(s)]^T m [L(s)] ds (3-point Gauss on each
-    fluid element, exact for the quadratic integrand). The clump is a point mass at the bottom end.
+    Per unit length m from :func:`otecdyn.structure.pipe.mass_per_length`, integrated exactly,
+    M = int [L(s)]^T m [L(s)] ds (3-point Gauss on each fluid element, exact for the quadratic
+    integrand). The clump is a point mass at the bottom end.
     """
     f = sp.fluid
-    p, rho = f.props, f.water_density
-    a_out = np.pi / 4 * p.outer_diameter**2
-    a_in = np.pi / 4 * p.inner_diameter**2
-    m_wall = p.density * p.wall_area
-    lateral = m_wall + p.internal_water * rho * a_in + p.added_mass_coefficient * rho * a_out
-    axial = m_wall + p.internal_water_axial * rho * a_in + p.axial_added_mass_coefficient * rho * a_out
-    per_len = np.stack([lateral, lateral, axial, p.density * p.second_moment, p.density * p.second_moment,
-                        p.density * p.polar_moment], axis=-1)  # (n_el, 6)
+    per_len = mass_per_length(f)  # (n_el, 6)
     link = f.element_link
     seg = sp.segment_of_node[link]
     l_e = f.element_length
