@@ -23,6 +23,7 @@ from __future__ import annotations
 import argparse
 import json
 import os
+import resource
 import subprocess
 import sys
 import tempfile
@@ -69,11 +70,36 @@ def _env(checkout: Path) -> dict:
             "PYTHONPYCACHEPREFIX": str(_PYCACHE[checkout])}
 
 
+# The CPU time of one plot function's figures, drawn in this process once matplotlib is loaded
+# (as a plot worker draws them): prints the seconds.
+FIGURES = r"""
+import sys, tempfile, time
+from pathlib import Path
+from otecdyn.plots.pool import _warm, plot_function
+import os
+_warm(os.getppid())
+out = Path(tempfile.mkdtemp())
+t0 = time.process_time()
+plot_function(sys.argv[1])(Path(sys.argv[2]), lambda suffix: out / suffix)
+print(time.process_time() - t0)
+"""
+
+CPU_TIME: dict[str, float] = {}
+"""CPU time [s] (user + system) of the last `wall` run of each command, its workers included."""
+
+
+def _children_cpu() -> float:
+    use = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return use.ru_utime + use.ru_stime
+
+
 def wall(argv: list[str], checkout: Path) -> tuple[float, str]:
-    """Wall time [s] of a fresh process, and its stdout."""
-    t0 = time.perf_counter()
+    """Wall time [s] of a fresh process, and its stdout; its CPU time, and that of the processes it
+    waited for (plot workers), in CPU_TIME."""
+    cpu0, t0 = _children_cpu(), time.perf_counter()
     res = subprocess.run(argv, capture_output=True, text=True, env=_env(checkout), cwd=checkout, timeout=1800)
     dt = time.perf_counter() - t0
+    CPU_TIME[" ".join(argv)] = _children_cpu() - cpu0
     if res.returncode:
         raise RuntimeError(f"{' '.join(argv)} failed: {res.stderr.strip()[-2000:]}")
     return dt, res.stdout
@@ -98,12 +124,19 @@ def cases(checkout: Path, tmp: Path, which: set[str]) -> dict[str, callable]:
     if "flagship" in which or "plots" in which:
         def flagship(plots: bool):
             args = [] if plots else ["--no-plots"]
-            t, text = wall([py, "-c", DRIVER, "run", *args, "-q", "--force", "-o", str(tmp / f"fig7{plots}"),
-                            str(decks / "rotec_fig7.toml")], checkout)
-            return t, json.loads(text.strip().splitlines()[-1])["stages"]
+            argv = [py, "-c", DRIVER, "run", *args, "-q", "--force", "-o", str(tmp / f"fig7{plots}"),
+                    str(decks / "rotec_fig7.toml")]
+            t, text = wall(argv, checkout)
+            return t, json.loads(text.strip().splitlines()[-1])["stages"], CPU_TIME[" ".join(argv)]
         out["run rotec_fig7 --no-plots"] = lambda: flagship(False)
         if "plots" in which:
             out["run rotec_fig7 (plots)"] = lambda: flagship(True)
+
+            def stats_figures():  # on the stats file the --no-plots case wrote
+                stats = tmp / "fig7False" / "rotec_fig7.stats.h5"
+                return float(wall([py, "-c", FIGURES, "otecdyn.plots.stats:plot_stats", str(stats)],
+                                  checkout)[1].split()[-1])
+            out["stats figures"] = stats_figures
     return out
 
 
@@ -151,9 +184,25 @@ def report(label: str, res: dict[str, list]) -> None:
         print(f"  run rotec_fig7 --no-plots: min {t.min():.3f} s, median {np.median(t):.3f} s ({shares}, medians)")
         print(_ratio_line("stats stage / whole run", stats, t, "<= 0.10"))
         if "run rotec_fig7 (plots)" in res:
-            p = np.array([r[0] for r in res["run rotec_fig7 (plots)"]])
-            print(f"  run rotec_fig7 with plots: min {p.min():.3f} s, median {np.median(p):.3f} s")
+            plotted = res["run rotec_fig7 (plots)"]
+            p = np.array([r[0] for r in plotted])
+            cpu = np.array([r[2] for r in plotted])
+            print(f"  run rotec_fig7 with plots: min {p.min():.3f} s, median {np.median(p):.3f} s; "
+                  f"CPU (workers included) min {cpu.min():.2f} s, median {np.median(cpu):.2f} s "
+                  f"against {np.median([r[2] for r in runs]):.2f} s without plots")
             print(_ratio_line("with plots / --no-plots", p, t, "<= 2"))
+            # what no scheduling can beat on this machine: the run's CPU spread over every core, and
+            # the stats stage's figures, which can start only when the last stage has written its
+            # file, shared by the workers after the --no-plots run's time
+            cores = len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else os.cpu_count()
+            print(_ratio_line(f"floor: CPU with plots / {cores} cores / --no-plots", cpu / cores, t, "<= 2"))
+            if "stats figures" in res:
+                figs = np.array(res["stats figures"])
+                workers = max(1, min(2, cores))
+                print(f"  stats figures (one process, matplotlib loaded): CPU min {figs.min():.2f} s, "
+                      f"median {np.median(figs):.2f} s")
+                print(_ratio_line(f"floor: (--no-plots + stats figures / {workers} workers) / --no-plots",
+                                  t + figs / workers, t, "<= 2"))
 
 
 def main() -> None:

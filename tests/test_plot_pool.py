@@ -14,7 +14,7 @@ from pathlib import Path
 import pytest
 
 from otecdyn.plots import claim, drawing_share
-from otecdyn.plots.pool import PlotPool, default_workers
+from otecdyn.plots.pool import WORKER_NICENESS, PlotPool, default_workers
 
 DECKS = Path(__file__).resolve().parents[1] / "decks"
 ROOT = Path(__file__).resolve().parents[1]
@@ -43,6 +43,18 @@ def test_a_worker_error_reaches_the_main_process():
             pool.result(futures)
     finally:
         pool.terminate()
+
+
+@pytest.mark.skipif(not hasattr(os, "getpriority"), reason="no process priorities on this platform")
+def test_workers_yield_the_cpu_to_the_main_process():
+    """The stages keep their CPU where the figures want more than is left."""
+    pool = PlotPool(2)
+    try:
+        niceness = pool._executor.submit(os.getpriority, os.PRIO_PROCESS, 0).result(timeout=120)
+    finally:
+        pool.terminate()
+    main = os.getpriority(os.PRIO_PROCESS, 0)
+    assert niceness == min(19, main + WORKER_NICENESS) and niceness > main or main == 19
 
 
 def test_workers_from_the_environment(monkeypatch):

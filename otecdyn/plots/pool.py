@@ -61,6 +61,11 @@ def default_workers() -> int:
     return 2 if cpus >= 2 else 0
 
 
+WORKER_NICENESS = 10
+"""How much lower a worker's CPU priority is than the main process's (`os.nice`): where the run
+and its figures want more CPUs than there are, the stages keep theirs and the figures take what is
+left (on 2 CPUs the flagship's stages ran 1.3-1.8x slower beside two workers of equal priority)."""
+
 PARENT_POLL = 0.5
 """How often a worker checks that the process that made it is alive [s]."""
 
@@ -74,10 +79,14 @@ def _exit_with_parent(parent: int) -> None:
 
 
 def _warm(parent: int) -> None:
-    """Worker start: ignore Ctrl-C (the main process stops the pool), exit with the main process,
-    import matplotlib and the plot modules, and load the font, so the first figure costs no more
+    """Worker start: ignore Ctrl-C (the main process stops the pool), yield the CPU to the main
+    process (:data:`WORKER_NICENESS`), exit with the main process, import matplotlib and the plot modules, and load the font, so the first figure costs no more
     than the others."""
     signal.signal(signal.SIGINT, signal.SIG_IGN)
+    try:
+        os.nice(WORKER_NICENESS)
+    except (AttributeError, OSError):  # no nice on the platform: equal priority, slower stages only
+        pass
     threading.Thread(target=_exit_with_parent, args=(parent,), daemon=True).start()
     import matplotlib
 
