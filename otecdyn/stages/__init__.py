@@ -79,6 +79,9 @@ class StageContext:
     """Futures of the running stage's figures in the plot pool."""
     pending_plots: list[tuple[str, str, list]] = field(default_factory=list)
     """(stage, disc file SHA-256, futures of :meth:`PlotPool.submit`) of figures still being drawn."""
+    upstream_checked: set[str] = field(default_factory=set)
+    """Upstream stages the running stage found fresh before it began (:func:`refuse_stale_upstream`):
+    :meth:`open_upstream` does not read their provenance again."""
 
     def __post_init__(self) -> None:
         self.out_dir = Path(self.out_dir)
@@ -108,7 +111,7 @@ class StageContext:
         if not path.is_file():
             raise DiscFileError(f"{path}: no {stage} disc file; run `otecdyn {stage}` on this deck first "
                                 f"(or `otecdyn run`, which runs every stage in order)")
-        if not self.force:
+        if not self.force and stage not in self.upstream_checked:
             refuse_stale(self, [stage])
         h5 = open_upstream(path, stage, self.stage_sha256(stage), force=True, deck=self.deck_path)
         self.inputs[path.name] = file_sha256(path)
@@ -287,6 +290,7 @@ class DeckView:
 def run_stage(ctx: StageContext, name: str) -> Path:
     ctx.finish_plots(wait=False)  # the lists of earlier stages whose figures are drawn
     ctx.inputs, ctx.outputs, ctx.plots_made, ctx.plots_drawing = {}, {}, [], []
+    ctx.upstream_checked = set()
     refuse_stale_upstream(ctx, name)
     path = stage_module(name).run(DeckView(ctx.deck, stage_reads(name, ctx.deck), name), ctx)
     if ctx.plots:  # the plots' list, last: a run cut before it leaves the stage out of date
@@ -323,7 +327,9 @@ def refuse_stale_upstream(ctx: StageContext, name: str) -> None:
     """Every stale upstream file of a stage, one line each, before the stage reads any: `stats`
     reads hydro and motion, and both are stale after a deck change, not just the first opened."""
     if not ctx.force:
-        refuse_stale(ctx, [s for s in stage_module(name).upstream(ctx.deck) if ctx.path(s).is_file()])
+        present = [s for s in stage_module(name).upstream(ctx.deck) if ctx.path(s).is_file()]
+        refuse_stale(ctx, present)
+        ctx.upstream_checked = set(present)
 
 
 def refuse_stale(ctx: StageContext, stages: list[str]) -> None:
