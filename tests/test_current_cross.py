@@ -17,6 +17,7 @@ Against independent computations of the defining expectations and integrals:
 
 from __future__ import annotations
 
+import dataclasses
 import re
 from pathlib import Path
 
@@ -215,7 +216,15 @@ def test_a_current_across_the_waves_deflects_the_pipe_toward_it_and_damps_the_wa
         x_cross, x_none = p["node_rao"][:, 0, -1, 0], q["node_rao"][:, 0, -1, 0]
         assert np.sum(np.abs(x_cross) ** 2) < np.sum(np.abs(x_none) ** 2)
         assert np.abs(p["node_rao"][:, 0, :, 1]).max() < 1e-9 * np.abs(p["node_rao"][:, 0, :, 0]).max()
-        assert "linear_drag_xy" in p and "linear_drag_xy" not in q
+        # the 2-D form in either file; the waves along x and the current along y couple nothing
+        for r in (p, q):
+            assert np.abs(r["linear_drag_xy"][()]).max() <= 1e-9 * r["linear_drag"][()].max()
+
+
+def _per_component(deck, ctx, comps, pipe_comps, sea, beta):
+    """The motion stage's components with every drag linearized per component (`vector_drag=False`)."""
+    swap = {c.name: dataclasses.replace(c, vector_drag=False) for c in comps if hasattr(c, "vector_drag")}
+    return [swap.get(c.name, c) for c in comps], [swap.get(c.name, c) for c in pipe_comps]
 
 
 def test_with_current_and_waves_along_x_the_2d_form_is_the_per_component_one(tmp_path, monkeypatch):
@@ -228,7 +237,7 @@ def test_with_current_and_waves_along_x_the_2d_form_is_the_per_component_one(tmp
     import otecdyn.stages.motion as motion
 
     vector = _motion("rotec_fig7_current", tmp_path / "vector", tight=True)
-    monkeypatch.setattr(motion, "_check_current", lambda deck, ctx, comps, pipe_comps, sea, beta: (comps, pipe_comps))
+    monkeypatch.setattr(motion, "_check_current", _per_component)
     per_component = _motion("rotec_fig7_current", tmp_path / "per_component", tight=True)
     with h5py.File(per_component) as f, h5py.File(vector) as g:
         a, b = f["/pipes/cwp"], g["/pipes/cwp"]

@@ -8,6 +8,7 @@ Gaussian velocity E[v F(v)]/E[v^2] = sqrt(8/pi) (1/2) rho A sigma (Paulling eq. 
 from __future__ import annotations
 
 import numpy as np
+import pytest
 
 from test_motion_closedform import RHO, box_body
 
@@ -23,11 +24,69 @@ def held_body(omega, beta):
                      np.zeros((nw, nb, 6), complex))
 
 
-def drag_nodes(ref=(0.0, 0.0, 0.0)):
-    # a vertical node (column) and a horizontal node along y (a pontoon)
+def drag_nodes(ref=(0.0, 0.0, 0.0), vector_drag=False):
+    # a vertical node (column) and a horizontal node along y (a pontoon); per component unless
+    # `vector_drag` (the 2-D normal drag, the default of BodyDrag)
     return BodyDrag("drag", "held", np.array(ref), np.array([[2.0, 0.0, -5.0], [0.0, 3.0, -8.0]]),
                     np.array([[0.0, 0.0, 1.0], [0.0, 1.0, 0.0]]), np.array([4.0, 6.0]), np.array([1.0, 2.0]),
-                    water_density=RHO)
+                    water_density=RHO, vector_drag=vector_drag)
+
+
+def _normals(drag, omega, beta):
+    """Local components (axis, n1, n2) of the incident velocity at the two nodes [nw, nbeta, node, 3]."""
+    U = velocity(omega, beta, np.array([2.0, 0.0]), np.array([0.0, 3.0]), np.array([-5.0, -8.0]))
+    return np.einsum("nij,wbnj->wbni", drag.frames(), U)
+
+
+def test_2d_drag_in_a_random_sea_closed_forms():
+    """The 2-D normal drag (BodyDrag's default) of held nodes in a long-crested deep-water sea, against
+    closed forms of E[J(u)], J = |u| I + u u^T / |u|, for Gaussian u (derived; drag_vector docstring):
+    the pontoon across the waves sees an isotropic orbital velocity in its normal plane (equal,
+    uncorrelated horizontal and vertical parts): E[J] = (3/2) E|u| I = (3/2) sqrt(pi/2) sigma I, against
+    sqrt(8/pi) sigma per component (0.85 of it); the column sees flow along one normal: sqrt(8/pi)
+    sigma along it and sqrt(2/pi) sigma across."""
+    omega = np.linspace(0.3, 1.2, 10)
+    beta = np.deg2rad([180.0])
+    weights = np.full((10, 1), 0.05)
+    drag = drag_nodes(vector_drag=True)
+    sol = solve_linearized([held_body(omega, beta), drag], omega, beta, IrregularSea(weights))
+    state = sol.states["drag"][0, 0]  # [node, 3, 3], local axes
+    local = _normals(drag, omega, beta)
+    sigma = np.sqrt(np.sum(np.abs(local) ** 2 * weights[..., None, None], axis=(0, 1)))  # [node, 3]
+    q = 0.5 * RHO * np.array([[1.0, 4.0, 4.0], [2.0, 6.0, 6.0]])
+    pontoon = state[1, 1:, 1:]
+    assert sigma[1, 1] == pytest.approx(sigma[1, 2], rel=1e-12)  # isotropic in the normal plane
+    np.testing.assert_allclose(pontoon, 1.5 * np.sqrt(np.pi / 2) * q[1, 1] * sigma[1, 1] * np.eye(2),
+                               rtol=1e-8, atol=1e-8 * pontoon.max())
+    i = 1 + int(np.argmax(sigma[0, 1:]))  # the column's normal along the waves
+    j = 3 - i
+    assert sigma[0, j] <= 1e-12 * sigma[0, i]
+    assert state[0, i, i] == pytest.approx(np.sqrt(8 / np.pi) * q[0, i] * sigma[0, i], rel=1e-8)
+    assert state[0, j, j] == pytest.approx(np.sqrt(2 / np.pi) * q[0, j] * sigma[0, i], rel=1e-8)
+    assert abs(state[0, i, j]) <= 1e-8 * state[0, i, i]
+
+
+def test_2d_drag_in_regular_waves_closed_forms():
+    """Regular waves: on a circular orbit (the pontoon's normal plane, deep water) |u| = A is constant
+    and |u| u = A u is linear: D = A I exactly; along the column's straight flow the describing
+    function 8 A / (3 pi), across it 4 A / (3 pi) (the sin^2-weighted Jacobian)."""
+    omega = np.array([0.4, 0.8, 1.2])
+    beta = np.deg2rad([180.0])
+    amp = 1.5
+    drag = drag_nodes(vector_drag=True)
+    sol = solve_linearized([held_body(omega, beta), drag], omega, beta, RegularSea(np.array(amp)))
+    state = sol.states["drag"][:, 0]  # [nw, node, 3, 3]
+    local = _normals(drag, omega, beta)[:, 0]  # [nw, node, 3]
+    q = 0.5 * RHO * np.array([[1.0, 4.0, 4.0], [2.0, 6.0, 6.0]])
+    a = amp * np.abs(local[:, 1, 1])  # the orbit's radius [m/s]
+    np.testing.assert_allclose(amp * np.abs(local[:, 1, 2]), a, rtol=1e-12)
+    np.testing.assert_allclose(state[:, 1, 1:, 1:], q[1, 1] * a[:, None, None] * np.eye(2),
+                               rtol=1e-8, atol=1e-8 * state[:, 1].max())
+    i = 1 + int(np.argmax(np.abs(local[0, 0, 1:])))
+    j = 3 - i
+    along = amp * np.abs(local[:, 0, i])
+    np.testing.assert_allclose(state[:, 0, i, i], 8 / (3 * np.pi) * q[0, i] * along, rtol=1e-8)
+    np.testing.assert_allclose(state[:, 0, j, j], 4 / (3 * np.pi) * q[0, j] * along, rtol=1e-8)
 
 
 def test_held_body_drag_is_the_first_harmonic_of_quadratic_drag():
@@ -63,7 +122,7 @@ def test_floating_body_drag_converges_to_its_own_relative_velocity():
     omega = np.linspace(0.3, 1.5, 8)
     beta = np.deg2rad([180.0, 90.0])
     body = box_body("held", omega, beta)  # named "held" to reuse the drag nodes
-    drag = drag_nodes()
+    drag = drag_nodes()  # per component, as the closed form below
     amp = 2.0
     settings = IterationSettings(max_iterations=100, tolerance=1e-8, relaxation=0.5)
     sol = solve_linearized([body, drag], omega, beta, RegularSea(np.array(amp)), settings)

@@ -108,7 +108,7 @@ def test_mean_drag_on_a_pipe_in_a_uniform_current_without_waves_is_the_steady_dr
     np.testing.assert_allclose(mean[0, 0, :, 0], -k * U**2, rtol=1e-9)
     np.testing.assert_allclose(mean[0, 0, :, 1], 0.0, atol=1e-12 * (k * U**2).max())
     # the linear coefficient is the slope 2 k |U|: the current, not the (vanishing) waves, damps
-    np.testing.assert_allclose(sol.states["cwp"][0, 0, :, 0], 2 * k * U, rtol=1e-9)
+    np.testing.assert_allclose(sol.states["cwp"][0, 0, :, 0, 0], 2 * k * U, rtol=1e-9)  # the 2-D form's x-x
 
 
 def test_current_raises_the_drag_damping_of_the_flagship_pipe():
@@ -120,7 +120,7 @@ def test_current_raises_the_drag_damping_of_the_flagship_pipe():
     new, *_ = _pipe_solution(with_current, False)
     # E|U + u| >= max(|U|, E|u|) (Jensen): the linear coefficient never drops, and where the
     # current dominates it tends to 2 k |U|
-    assert np.all(new.states["cwp"][..., 0] >= ref.states["cwp"][..., 0] * (1 - 1e-9))
+    assert np.all(new.states["cwp"][..., 0, 0] >= ref.states["cwp"][..., 0, 0] * (1 - 1e-9))  # in-line x-x
 
 
 def test_power_law_and_table_profiles():

@@ -95,32 +95,51 @@ def test_finite_depth_kinematics_tend_to_deep_water():
     assert not np.allclose(shallow, deep, rtol=1e-3)
 
 
-def held_cylinder(sea, omega, beta):
+def held_cylinder(sea, omega, beta, vector_drag=True):
     """A short, very stiff pipe clamped to the earth at its top: it barely moves."""
     model = pipe(length=20.0, n=4, z_top=-2.0, e=3e14)
-    comp = PipeComponent("cyl", model)
+    comp = PipeComponent("cyl", model, vector_drag=vector_drag)
     k1, b1 = attachment_springs("rigid", model)
     att = PipeAttachment("cyl:attachment", comp.owns[0].name, None, (0.0, 0.0, 0.0), k1, b1)
     sol = solve_linearized([att, comp], omega, beta, sea, IterationSettings(tolerance=1e-8, relaxation=1.0))
     return model, comp, sol
 
 
-def test_linearized_drag_of_a_held_cylinder_in_regular_waves():
+def _along_and_across(state: np.ndarray, vector_drag: bool) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """(x-x, y-y, x-y) drag coefficients of a pipe's state ([.., 2] per component, [.., 2, 2] 2-D)."""
+    if vector_drag:
+        return state[..., 0, 0], state[..., 1, 1], state[..., 0, 1]
+    return state[..., 0], state[..., 1], np.zeros_like(state[..., 0])
+
+
+@pytest.mark.parametrize("vector_drag", [True, False])
+def test_linearized_drag_of_a_held_cylinder_in_regular_waves(vector_drag):
+    """Along the flow the describing function 8 A |u| / (3 pi) (Paulling eq. 4) in either form; across
+    it the 2-D form's 4 A |u| / (3 pi) (the cycle mean of |u| sin^2: J = |u| I + u u^T / |u|), the
+    per-component form's zero."""
     omega, beta, amp = np.array([0.5, 0.9]), np.array([np.pi]), 1.7
-    model, comp, sol = held_cylinder(RegularSea(np.full((2, 1), amp)), omega, beta)
+    model, comp, sol = held_cylinder(RegularSea(np.full((2, 1), amp)), omega, beta, vector_drag)
     u = np.abs(np.exp(omega[:, None] ** 2 / G * model.z[None, :]) * omega[:, None])  # |u| per unit amplitude
     expect = 8 / (3 * np.pi) * amp * u * drag_per_velocity(model)[None, :]
-    np.testing.assert_allclose(sol.states["cyl"][:, 0, :, 0], expect, rtol=1e-6)
-    np.testing.assert_allclose(sol.states["cyl"][..., 1], 0.0, atol=1e-9 * expect.max())
+    along, across, coupling = _along_and_across(sol.states["cyl"][:, 0], vector_drag)
+    np.testing.assert_allclose(along, expect, rtol=1e-6)
+    np.testing.assert_allclose(across, 0.5 * expect if vector_drag else 0.0, rtol=1e-6, atol=1e-9 * expect.max())
+    np.testing.assert_allclose(coupling, 0.0, atol=1e-9 * expect.max())
 
 
-def test_linearized_drag_of_a_held_cylinder_in_a_random_sea():
+@pytest.mark.parametrize("vector_drag", [True, False])
+def test_linearized_drag_of_a_held_cylinder_in_a_random_sea(vector_drag):
+    """Along the flow sqrt(8/pi) sigma (Borgman's Gaussian linearization) in either form; across it
+    the 2-D form's E|u| = sqrt(2/pi) sigma, half of it."""
     omega, beta = np.linspace(0.3, 1.5, 30), np.array([np.pi])
     weights = np.full((30, 1), 0.02)
-    model, comp, sol = held_cylinder(IrregularSea(weights), omega, beta)
+    model, comp, sol = held_cylinder(IrregularSea(weights), omega, beta, vector_drag)
     u2 = np.sum((np.exp(omega[:, None] ** 2 / G * model.z[None, :]) * omega[:, None]) ** 2 * weights, axis=0)
     expect = np.sqrt(8 / np.pi) * np.sqrt(u2) * drag_per_velocity(model)
-    np.testing.assert_allclose(sol.states["cyl"][0, 0, :, 0], expect, rtol=1e-6)
+    along, across, coupling = _along_and_across(sol.states["cyl"][0, 0], vector_drag)
+    np.testing.assert_allclose(along, expect, rtol=1e-6)
+    np.testing.assert_allclose(across, 0.5 * expect if vector_drag else 0.0, rtol=1e-6, atol=1e-9 * expect.max())
+    np.testing.assert_allclose(coupling, 0.0, atol=1e-9 * expect.max())
 
 
 def test_power_of_the_wave_load_is_dissipated_by_the_drag_damping():
@@ -135,13 +154,13 @@ def test_power_of_the_wave_load_is_dissipated_by_the_drag_damping():
     sol = solve_linearized([att, comp], omega, beta, RegularSea(np.full((3, 1), 2.0)),
                            IterationSettings(tolerance=1e-6))
     x = comp.node_motion(sol.x)[:, 0]                       # [nw, node, 6]
-    state = sol.states["p"][:, 0]                          # [nw, node, 2]
+    state = sol.states["p"][:, 0]                          # [nw, node, 2, 2]
     node = {g.name: k for k, g in enumerate(comp.owns)}
     force = np.zeros(x.shape, complex)                      # [nw, node, 6], every block's share summed
     for b in comp.blocks(omega, beta, sol.states["p"]):
         if b.force is not None:
             force[:, node[b.acts_on[0]]] += b.force[:, 0]
     p_in = 0.5 * np.real(np.sum(np.conj(force) * 1j * omega[:, None, None] * x, axis=(1, 2)))
-    p_out = 0.5 * omega**2 * np.sum(state * np.abs(x[..., :2]) ** 2, axis=(1, 2))
+    p_out = 0.5 * omega**2 * np.real(np.einsum("wni,wnij,wnj->w", np.conj(x[..., :2]), state, x[..., :2]))
     np.testing.assert_allclose(p_in, p_out, rtol=1e-6)
     assert np.all(p_out > 0)

@@ -441,9 +441,10 @@ def test_flange_axial_drag_is_the_equivalent_linearization_of_the_incident_verti
     from otecdyn.waves.kinematics import velocity
     w = velocity(omega, beta, f.x, f.y, f.z[tops], np.inf, G)[..., 2]
     expected = 8 / (3 * np.pi) * 3.0 * np.abs(w) * 0.5 * RHO_W * 1.5 * 20.0
-    got = np.broadcast_to(sol.states["cwp"], expected.shape[:2] + sol.states["cwp"].shape[2:])[..., tops, 2]
+    axial = sol.states["cwp"][..., 2, 2]  # the 3x3 state per node of the 2-D lateral drag: its axial entry
+    got = np.broadcast_to(axial, expected.shape[:2] + axial.shape[2:])[..., tops]
     assert got == pytest.approx(expected, rel=2e-3, abs=1e-3 * expected.max())  # the penalty joints move a little
-    others = np.delete(sol.states["cwp"][..., 2], tops, axis=-1)
+    others = np.delete(axial, tops, axis=-1)
     assert np.all(others == 0.0)
 
 

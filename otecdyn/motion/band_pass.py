@@ -119,19 +119,22 @@ class BandPass:
         return j * self.ldab + d
 
     # -- one pass --------------------------------------------------------------------------
-    def updates(self, parts: list[tuple[str, Blocks | BlockStack]]) -> tuple[list, list, int, set] | None:
+    def updates(self, parts: list[tuple[str, Blocks | BlockStack]]) -> tuple[list, list, int, set, list] | None:
         """The state contributions as band updates (positions, values [1 | nw, 1 | nz, k]) and force
-        updates (DOF indices, values [nw, nbeta, k]), Z's heading axis and the blocks they touch;
-        None where the block path would take another layout."""
+        updates (DOF indices, values [nw, nbeta, k]), Z's heading axis, the blocks they touch and
+        the entries left out (renumbered rows, columns, values [1 | nw, 1 | nz, k]: a block stack's
+        entries outside the pattern, which :meth:`chunk` checks to be round-off as the block path's
+        gather does); None where the block path would take another layout."""
         omega = self.assembler.omega
         lay = self.assembler.layout
         F: list = []
         out = []
         touched: set = set()
+        dropped: list = []
         nz = 1
         for name, part in parts:
             if isinstance(part, BlockStack):
-                got = self._stack(name, part, omega, F, touched)
+                got = self._stack(name, part, omega, F, touched, dropped)
             else:
                 got = self._blocks(name, part, omega, F, touched, lay)
             if got is None:
@@ -141,9 +144,9 @@ class BandPass:
                 nz = max(nz, got[1].shape[1])
         if self.keys != self.fixed_keys | touched or (self.checked is not None and not touched <= self.checked):
             return None
-        return out, F, nz, touched
+        return out, F, nz, touched, dropped
 
-    def _stack(self, name, part: BlockStack, omega, F, touched):
+    def _stack(self, name, part: BlockStack, omega, F, touched, dropped):
         lay = self.assembler.layout
         place = [lay.place[g] for g in part.acts_on]
         blocks = np.array([p[0] for p in place])
@@ -180,10 +183,25 @@ class BandPass:
         touched.update((int(k), int(k)) for k in blocks[item_nonzero])
         rows = (start[:, None] + a).ravel()
         cols = (start[:, None] + b).ravel()
-        pos = self._band_pos(rows, cols)
-        if pos is None or not np.all(self.pattern[pos]):
-            return None
-        return pos, total.reshape(total.shape[:2] + (-1,))
+        vals = total.reshape(total.shape[:2] + (-1,))
+        pos, inside = self._pattern_pos(rows, cols)
+        if not np.all(inside):
+            # entries the layout left out as round-off (a 2-D drag's coupling of a flow along one
+            # axis, 1e-17 of its diagonal, between DOF sets the band keeps apart): the block path
+            # drops them after its check (solve._gather), and so does this one (chunk)
+            dropped.append((self.new_of[rows[~inside]], self.new_of[cols[~inside]], vals[..., ~inside]))
+            return pos[inside], vals[..., inside]
+        return pos, vals
+
+    def _pattern_pos(self, rows: np.ndarray, cols: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Flat band positions of original DOF indices (rows, cols) (0 outside the band) and
+        whether each is in the pattern."""
+        i, j = self.new_of[rows], self.new_of[cols]
+        lay = self.layout
+        d = lay.kl + lay.ku + i - j
+        in_band = (d >= lay.kl) & (d < self.ldab)
+        pos = np.where(in_band, j * self.ldab + d, 0)
+        return pos, in_band & self.pattern[pos]
 
     def _blocks(self, name, blk: Blocks, omega, F, touched, lay):
         n_each = [lay.by_name[g].size for g in blk.acts_on]
@@ -222,6 +240,12 @@ class BandPass:
         flat = ab.reshape(c1 - c0, -1)
         for pos, vals in system.band_updates:  # the state contributions, in component order
             flat[:, pos] += vals[wi if vals.shape[0] > 1 else 0, zi if vals.shape[1] > 1 else 0]
+        if system.dropped:
+            d_now = np.abs(ab[:, :, lay.kl + lay.ku])
+            for r, c, vals in system.dropped:
+                v = vals[wi if vals.shape[0] > 1 else 0, zi if vals.shape[1] > 1 else 0]
+                if np.any(np.abs(v) > ROUND_OFF * np.sqrt(d_now[:, r] * d_now[:, c])):
+                    return None
         if self.check_diagonal:
             if self.diagonal.shape[1] != nz:
                 return None
@@ -270,12 +294,14 @@ class BandedSystem(System):
     """The system of one band pass: Z in band storage; the block dictionary `Z` is assembled only
     if asked for (checks, other solvers), by the block path, from the same contributions."""
 
-    def __init__(self, band: BandPass, states, updates, forces: list, nz: int, touched: set):
+    def __init__(self, band: BandPass, states, updates, forces: list, nz: int, touched: set,
+                 dropped: list | tuple = ()):
         a = band.assembler
         lay = a.layout
         self.band = band
         self.states = states
         self.band_updates = updates
+        self.dropped = dropped
         self.forces = forces
         self.nz = nz
         self.touched = touched

@@ -13,11 +13,12 @@ rows of T_p(r_n)):
 
 The state is c [nw, nbeta, node, 3] in regular waves or [1, 1, node, 3] in a sea state.
 
-With a steady current U (global, at each node) each local component is linearized about its mean
-(R_n U, :mod:`otecdyn.motion.drag_current`), and the drag has a mean part, the force
-sum_n P_n^t R_n^t (q_n m_n) on the body (:meth:`BodyDrag.mean_force`). About a current across the
-waves (`vector_drag`) the two normals are linearized together, the 2-D drag |v_n| v_n
-(:mod:`otecdyn.motion.drag_vector`): a 3x3 state per node, the normal block coupled.
+The two normals are linearized together, the 2-D drag |v_n| v_n (`vector_drag`,
+:mod:`otecdyn.motion.drag_vector`): a 3x3 state per node, the normal block coupled, the axial
+component on its own (:mod:`otecdyn.motion.drag_current`). With a steady current U (global, at
+each node) the linearization is about it (R_n U in local axes), and the drag has a mean part, the
+force sum_n P_n^t R_n^t (q_n m_n) on the body (:meth:`BodyDrag.mean_force`). `vector_drag=False`
+linearizes each local component on its own (the state [.., node, 3]).
 """
 
 from __future__ import annotations
@@ -52,10 +53,13 @@ class BodyDrag:
     owns: tuple[DofGroup, ...] = ()
     current: np.ndarray | None = None
     """Steady current at the nodes [node, 3] [m/s] (global), or None."""
-    vector_drag: bool = False
-    """True (in a current, set by the motion stage): the normal drag is the 2-D (1/2) rho a |v_n| v_n in the
-    plane (n1, n2), linearized as a whole (:func:`otecdyn.motion.drag_vector.plane_and_axis`; the
-    state is then a 3x3 matrix per node in local axes); False: each local component on its own."""
+    vector_drag: bool = True
+    """True (the default): the normal drag is the 2-D (1/2) rho a |v_n| v_n in the plane (n1, n2),
+    linearized as a whole about the current or about zero flow
+    (:func:`otecdyn.motion.drag_vector.plane_and_axis`; the state is a 3x3 matrix per node in local
+    axes), the same for any choice of the two normals; False: each local component on its own (for
+    the orbital velocity of deep-water waves normal to a horizontal member, 0.85 of the 2-D damping:
+    sqrt(8/pi) sigma against (3/2) sqrt(pi/2) sigma per direction)."""
 
     # The geometry and the wave kinematics do not change between the passes of the linearization:
     # computed on first use and kept (the instance is frozen; the caches sit in its __dict__).
@@ -113,14 +117,16 @@ class BodyDrag:
 
     def _coefficients(self, omega, wave_direction, sea, x) -> np.ndarray:
         v = self.relative_velocity(omega, wave_direction, x)
-        if self.vector_drag and self.current is not None:
-            return plane_and_axis(v, sea, self.local_current(), self.quadratic(), (1, 2), 0)[0]
+        if self.vector_drag:
+            current = self.local_current()
+            still = np.zeros((len(self.position), 3)) if current is None else current
+            return plane_and_axis(v, sea, still, self.quadratic(), (1, 2), 0)[0]
         return linear_drag(sea.level(v), self.quadratic(), sea.kind, self.local_current())
 
     def mean_force(self, response) -> np.ndarray:
         """Mean drag force and moment on the body about its reference point [1 | nw, 1 | nbeta, 6]
         [N, N m] (zero without a current)."""
-        if self.current is None:
+        if self.current is None or not np.any(self.current):  # E[|v| v] = 0 about U = 0
             return np.zeros((1, 1, 6))
         v = self.relative_velocity(response.omega, response.wave_direction, response.x)
         if self.vector_drag:

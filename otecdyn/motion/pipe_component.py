@@ -72,11 +72,14 @@ class PipeComponent:
         linearized about it (:mod:`otecdyn.motion.drag_current`) and has a mean part
         (:meth:`mean_drag_force`).
     vector_drag
-        True: the drag is the 2-D Morison drag k |u| u in the horizontal plane, linearized as a
-        whole (:mod:`otecdyn.motion.drag_vector`; the state is then a 2x2 matrix per node, C_L
-        [.., n_nodes, 2, 2], and the current's steady drag k |U| U); for a current across the
-        waves. False: each horizontal component on its own (today's form, exact for a current
-        along or against waves along x or y, and without current).
+        True (the default): the drag is the 2-D Morison drag k |u| u in the horizontal plane,
+        linearized as a whole about the current, or about zero flow without one
+        (:mod:`otecdyn.motion.drag_vector`; the state is a 2x2 matrix per node, C_L
+        [.., n_nodes, 2, 2], and the current's steady drag k |U| U): the same for any choice of
+        the x and y axes. False: each horizontal component on its own (Paulling's per-component
+        form, k v_x |v_x| and k v_y |v_y|), which agrees with it only where every velocity of the
+        normal plane lies along x or along y, and otherwise depends on the axes (a riser in waves
+        at 45 deg gave a 7.5 % larger RMS deflection than in waves along x).
     """
 
     name: str
@@ -85,7 +88,7 @@ class PipeComponent:
     gravity: float = 9.80665
     drag: bool = True
     current: np.ndarray | None = None
-    vector_drag: bool = False
+    vector_drag: bool = True
     owns: tuple[DofGroup, ...] = field(init=False)
 
     def __post_init__(self):
@@ -177,11 +180,15 @@ class PipeComponent:
         return self._coefficients(v_rel, response.sea)
 
     def _coefficients(self, v_rel: np.ndarray, sea: Sea) -> np.ndarray:
-        if self.vector_drag and self.current is not None:
-            d, _ = vector_drag(v_rel, sea, self.current)
+        if self.vector_drag:
+            d, _ = vector_drag(v_rel, sea, self._current_or_still())
             return drag_per_velocity(self.model)[:, None, None] * d
         level = sea.level(v_rel)
         return linear_drag(level, drag_per_velocity(self.model)[:, None], sea.kind, self.current)
+
+    def _current_or_still(self) -> np.ndarray:
+        """The current at the nodes [n_nodes, 2] [m/s], zero without one."""
+        return np.zeros((self.model.n_nodes, 2)) if self.current is None else np.asarray(self.current, float)
 
     def relative_velocity(self, response: Response) -> np.ndarray:
         """Wave part of the relative velocity u - dx/dt at the nodes [nw, nbeta, n_nodes, 2] (transfer functions)."""
@@ -192,7 +199,7 @@ class PipeComponent:
     def mean_drag_force(self, response: Response) -> np.ndarray:
         """Mean drag at the nodes [1 | nw, 1 | nbeta, n_nodes, 2] [N] (global x, y): zero without a
         current; about one, E[v|v|] (random) or the cycle mean (regular) of the relative velocity."""
-        if self.current is None or not self.drag:
+        if self.current is None or not self.drag or not np.any(self.current):  # E[|v| v] = 0 about U = 0
             return np.zeros((1, 1, self.model.n_nodes, 2))
         if self.vector_drag:
             _, m = vector_drag(self.relative_velocity(response), response.sea, self.current)

@@ -20,11 +20,12 @@ coefficient dissipating the same energy as the quadratic drag (1/2) rho C_D D |v
     Gaussian, RMS sigma_v:      C_L = sqrt(8 / pi) sigma_v (1/2) rho C_D D
 
 (energy balance over a cycle, resp. E[v F(v)] / E[v^2] = (1/2) rho C_D D E|v|^3 / sigma^2 with
-E|v|^3 = 2 sqrt(2/pi) sigma^3). Each horizontal component of the relative velocity is linearized
-on its own (a diagonal drag-damping matrix); for a unidirectional sea normal to
-the pipe this is exact in the plane of the waves. In a current the pipe
-linearizes the 2-D drag |u| u as a whole instead (:mod:`otecdyn.motion.drag_vector`, a 2x2 matrix
-per node; :class:`otecdyn.motion.pipe_component.PipeComponent` `vector_drag`).
+E|v|^3 = 2 sqrt(2/pi) sigma^3): the 1-D forms below, each horizontal component of the relative
+velocity on its own (a diagonal drag-damping matrix), exact in the plane of a unidirectional sea
+along x or y. The pipes linearize the 2-D drag |u| u as a whole
+(:mod:`otecdyn.motion.drag_vector`, a 2x2 matrix per node, about the current or zero flow;
+:class:`otecdyn.motion.pipe_component.PipeComponent` `vector_drag`), which along the flow of such a
+sea gives these forms.
 
 Depends on: numpy, otecdyn.waves, otecdyn.structure.pipe.
 """

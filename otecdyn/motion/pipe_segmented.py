@@ -58,9 +58,11 @@ class SegmentedPipeComponent:
         The steady current (u_x, u_y) at the fluid nodes [n_nodes, 2] [m/s], or None (the lateral
         drag is linearized about it; the flanges' axial drag sees none).
     vector_drag
-        True (in a current, set by the motion stage): the lateral drag is the 2-D k |u| u linearized as a
-        whole (:func:`otecdyn.motion.drag_vector.plane_and_axis`, a 3x3 C_L per node, lateral block
-        coupled, axial apart); False: per component.
+        True (the default): the lateral drag is the 2-D k |u| u linearized as a whole, about the
+        current or about zero flow (:func:`otecdyn.motion.drag_vector.plane_and_axis`, a 3x3 C_L
+        per node, lateral block coupled, axial apart), the same for any choice of the x and y
+        axes; False: per component (Paulling's form; see
+        :class:`otecdyn.motion.pipe_component.PipeComponent`).
     """
 
     name: str
@@ -69,7 +71,7 @@ class SegmentedPipeComponent:
     gravity: float = 9.80665
     drag: bool = True
     current: np.ndarray | None = None
-    vector_drag: bool = False
+    vector_drag: bool = True
     owns: tuple[DofGroup, ...] = field(init=False)
 
     def __post_init__(self):
@@ -186,8 +188,9 @@ class SegmentedPipeComponent:
 
     def _coefficients(self, v_rel: np.ndarray, sea: Sea) -> np.ndarray:
         quad = self.__dict__["_fixed"][5]
-        if self.vector_drag and self.current is not None:
-            return plane_and_axis(v_rel, sea, self._current3(), quad, (0, 1), 2)[0]
+        if self.vector_drag:
+            still = np.zeros((self.model.fluid.n_nodes, 3))
+            return plane_and_axis(v_rel, sea, still if self.current is None else self._current3(), quad, (0, 1), 2)[0]
         return linear_drag(sea.level(v_rel), quad, sea.kind, self._current3())
 
     def _current3(self) -> np.ndarray | None:
@@ -201,7 +204,7 @@ class SegmentedPipeComponent:
     def mean_drag_force(self, response: Response) -> np.ndarray:
         """Mean drag at the fluid nodes [1 | nw, 1 | nbeta, n_nodes, 2] [N] (zero without a current)."""
         n = self.model.fluid.n_nodes
-        if self.current is None or not self.drag:
+        if self.current is None or not self.drag or not np.any(self.current):  # E[|v| v] = 0 about U = 0
             return np.zeros((1, 1, n, 2))
         omega = np.asarray(response.omega, float)
         _, u = self._cache(omega, np.asarray(response.wave_direction, float))

@@ -363,13 +363,10 @@ def _current_levels(comps) -> np.ndarray:
 
 
 def _check_current(deck, ctx, comps, pipe_comps, sea, beta) -> tuple[list, list]:
-    """(comps, pipe_comps) with every drag that sees the current (pipes, segmented pipes, body
-    Morison members) switched to the 2-D drag normal to its axis (:mod:`otecdyn.motion.drag_vector`):
-    the per-component form k (v_1 |v_1|, v_2 |v_2|) about a current is exact only where the current
-    and every wave velocity in the normal plane lie along one of its two axes (a vertical pipe with
-    waves and current along x), and the 2-D form reduces to it there; across the waves, for an
-    oblique pair, or for a horizontal member (the waves' vertical velocity in its normal plane) it
-    is wrong. Without current nothing changes. A current that no drag sees is a warning."""
+    """(comps, pipe_comps), unchanged; a current that no drag sees is a warning, and one across the
+    waves is said. Every drag (pipes, segmented pipes, body Morison members) is the 2-D drag normal
+    to its axis (`vector_drag`, :mod:`otecdyn.motion.drag_vector`), linearized about the current
+    there."""
     profile = current_profile(deck.environment)
     if profile is None:
         return comps, pipe_comps
@@ -379,16 +376,14 @@ def _check_current(deck, ctx, comps, pipe_comps, sea, beta) -> tuple[list, list]
                            "it changes nothing")
         return comps, pipe_comps
     weights = getattr(sea, "weights", None)
-    swap = {}
     for c in comps:
         if getattr(c, "current", None) is None or not hasattr(c, "vector_drag"):
             continue
-        swap[c.name] = dataclasses.replace(c, vector_drag=True)
         hit = crossing(profile, _current_levels([c]), beta, weights)
         if hit is not None:
             ctx.say(f"motion: {c.name}: the current ({np.rad2deg(hit[0]) % 360:g} deg at z = {hit[1]:g} m) is "
                     f"across the waves ({np.rad2deg(hit[2]) % 360:g} deg)")
-    return [swap.get(c.name, c) for c in comps], [swap.get(c.name, c) for c in pipe_comps]
+    return comps, pipe_comps
 
 
 def write_results(w, omega, beta, bodies, members, solution, sea, settings) -> None:
