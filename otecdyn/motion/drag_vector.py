@@ -52,6 +52,8 @@ Depends on: numpy.
 
 from __future__ import annotations
 
+import functools
+
 import numpy as np
 
 GAUSS_POINTS = 96
@@ -65,10 +67,19 @@ LINEAR_RATIO = 1e-8
 digits to the division by B; the linear rule is off by O(B / A))."""
 
 
-def _s_rule(n: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """(tau, weight of d tau) for tau = y / (1 - y), y on Gauss-Legendre nodes in (0, 1)."""
+@functools.lru_cache(maxsize=8)
+def _legendre(n: int) -> tuple[np.ndarray, np.ndarray]:
+    """Gauss-Legendre nodes and weights on (0, 1), computed once per n (a 192-point rule costs
+    about as much as the 2-D drag of a 60-node pipe); read-only."""
     y, w = np.polynomial.legendre.leggauss(n)
     y, w = 0.5 * (y + 1.0), 0.5 * w
+    y.flags.writeable = w.flags.writeable = False
+    return y, w
+
+
+def _s_rule(n: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """(tau, weight of d tau) for tau = y / (1 - y), y on Gauss-Legendre nodes in (0, 1)."""
+    y, w = _legendre(n)
     return y / (1.0 - y), w / (1.0 - y) ** 2, y
 
 
@@ -163,8 +174,7 @@ def _cycle_nodes(U: np.ndarray, A: np.ndarray, B: np.ndarray, e1: np.ndarray, e2
     m[..., 1] = np.where(lone[..., 0], np.mod(m[..., 0] + np.pi, 2 * np.pi), m[..., 1])
     m = np.sort(m, axis=-1)
     arcs = np.stack([m[..., 0], m[..., 1], m[..., 1], m[..., 0] + 2 * np.pi], -1).reshape(m.shape[:-1] + (2, 2))
-    t, w = np.polynomial.legendre.leggauss(ARC_POINTS)
-    t, w = 0.5 * (t + 1.0), 0.5 * w
+    t, w = _legendre(ARC_POINTS)
     pw = SIGMOID_POWER
     den = t**pw + (1 - t) ** pw
     sig = t**pw / den
