@@ -177,6 +177,36 @@ def test_the_linear_polarization_rule_is_the_limit_of_the_elliptic_one():
         assert np.abs(d - d0).max() < 2 * b  # first order in B / A
 
 
+@pytest.mark.filterwarnings("ignore::scipy.integrate.IntegrationWarning")  # quad asked for 1e-14 near a kink
+def test_regular_waves_about_zero_flow_take_the_still_path_with_the_general_values():
+    """U = 0 (every drag without a current) has its own path (D diagonal in the orbit's axes, by
+    complete elliptic integrals): the general harmonic balance at U = 1e-200 m/s gives the same D
+    (to 1e-10 on these random orbits; it loses eps A / B near a straight one), the mean is exactly
+    zero; a circular orbit gives A I (|u| u = A u is linear), a straight one 8 A / (3 pi) along and
+    4 A / (3 pi) across (Paulling eq. 4 and the sin^2-weighted Jacobian); against scipy.quad of
+    (1/pi) int r cos^2 and (1/pi) int r sin^2 over ellipses from nearly straight to circular."""
+    rng = np.random.default_rng(7)
+    a = rng.normal(size=(64, 2)) + 1j * rng.normal(size=(64, 2))
+    a[0], a[1], a[2] = [2.0, 0.0], [1.5, 1.5j], [1.0, 1e-5j]
+    d, m = harmonic_drag_2d(np.zeros(2), a)
+    d_general, _ = harmonic_drag_2d(np.full(2, 1e-200), a)
+    assert np.all(m == 0.0)
+    np.testing.assert_allclose(d, d_general, rtol=0, atol=1e-10 * np.abs(d_general).max())
+    np.testing.assert_allclose(d[0], [[16 / (3 * np.pi), 0.0], [0.0, 8 / (3 * np.pi)]], rtol=1e-12)
+    np.testing.assert_allclose(d[1], 1.5 * np.eye(2), rtol=1e-10)
+    # the elliptic-integral form and (m <= 0.05) its series, across the orbit's shapes
+    for ratio in (1e-6, 1e-3, 0.1, 0.3, 0.7, 0.97, 0.98, 0.999, 1.0):
+        A, B = 1.3, 1.3 * ratio
+        d_e, _ = harmonic_drag_2d(np.zeros(2), np.array([A, 1j * B]))
+        r = lambda t: np.sqrt(A**2 * np.cos(t) ** 2 + B**2 * np.sin(t) ** 2)  # noqa: E731
+        # quad split towards the near-kink at pi/2, where |u| ~ A |cos| changes over B / A
+        cuts = [0.0, *(np.pi / 2 - np.array([1e-3, 1e-5, 1e-7])), np.pi / 2]
+        d11, d22 = (4 / np.pi * sum(quad(lambda t: r(t) * f(t) ** 2, lo, hi, epsabs=1e-17, epsrel=1e-14, limit=500)[0]
+                                    for lo, hi in zip(cuts[:-1], cuts[1:])) for f in (np.cos, np.sin))
+        np.testing.assert_allclose(np.diag(d_e), [d11, d22], rtol=1e-11, err_msg=f"B/A = {ratio}")
+        assert abs(d_e[0, 1]) <= 1e-14 * A
+
+
 # --- the stage ------------------------------------------------------------------------------------
 def _coarse(text: str) -> str:
     return re.sub(r"(omega\s*=\s*\{[^}]*count\s*=\s*)\d+", r"\g<1>16", text)

@@ -27,8 +27,12 @@ TOLERANCE = 1e-10
 """Of the drag linearization: two solves of one fixed point agree to ~ tolerance / (1 - contraction)."""
 
 
-def _riser(out: Path, direction_deg: float) -> Path:
+def _riser(out: Path, direction_deg: float, regular: bool = False) -> Path:
     text = (DECKS / "riser_tensioned_pinned.toml").read_text()
+    if regular:  # the harmonic balance's path
+        i, j = text.index("[waves]"), text.index("[analysis]")
+        text = (text[:i] + f'[waves]\nkind = "regular"\nheights = [6.0]\nperiods = [12.0]\n'
+                f'directions_deg = [{direction_deg}]\n\n' + text[j:])
     text = text.replace("direction_deg = 0.0", f"direction_deg = {direction_deg}")
     text = text.replace("headings_deg = [0.0]", f"headings_deg = [{direction_deg}]")
     text = re.sub(r"count = \d+", "count = 12", text)
@@ -47,9 +51,10 @@ def _along_and_across(path: Path, direction_deg: float) -> tuple[np.ndarray, np.
     return c * x[..., 0] + s * x[..., 1], -s * x[..., 0] + c * x[..., 1]
 
 
-def test_the_riser_answers_a_sea_at_45_deg_as_one_along_x(tmp_path):
-    along_0, across_0 = _along_and_across(_riser(tmp_path / "x", 0.0), 0.0)
-    along_45, across_45 = _along_and_across(_riser(tmp_path / "d", 45.0), 45.0)
+@pytest.mark.parametrize("regular", [False, True], ids=["sea state", "regular waves"])
+def test_the_riser_answers_a_sea_at_45_deg_as_one_along_x(tmp_path, regular):
+    along_0, across_0 = _along_and_across(_riser(tmp_path / "x", 0.0, regular), 0.0)
+    along_45, across_45 = _along_and_across(_riser(tmp_path / "d", 45.0, regular), 45.0)
     scale = np.abs(along_0).max()
     assert np.abs(across_0).max() <= 1e-12 * scale
     assert np.abs(across_45).max() <= 1e-9 * scale  # rounding of cos 45 deg, sin 45 deg, through the solve

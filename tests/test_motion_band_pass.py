@@ -160,3 +160,24 @@ def test_band_pass_falls_back_when_a_diagonal_shrinks_below_half_of_the_layouts(
     x_old = solve_system(old(states0))
     for g in x_old:
         np.testing.assert_array_equal(x_new[g], x_old[g])
+
+
+def test_a_dropped_entry_above_round_off_sends_the_pass_to_the_block_path():
+    """The 2-D drag of a pipe in a head sea couples x and y by round-off only (~1e-17 of its
+    diagonal): those entries lie outside the band layout, which keeps the two planes apart, and
+    the band pass drops them after checking them per chunk, as the block path's gather does.
+    A coupling above the bound (1e-6 of the diagonal here) fails that check: the pass is solved by
+    the block path, with its own layout, and gives the block path's answer."""
+    comps, omega, beta, states0 = case("rotec_fig7")
+    fast = PassAssembler(comps, omega, beta, states0)
+    first = fast(states0)
+    assert isinstance(first, BandedSystem) and first.dropped  # the round-off couplings, dropped
+    pipe = next(k for k, v in states0.items() if np.ndim(v) == 5)
+    coupled = states0[pipe].copy()
+    coupled[..., 0, 1] = coupled[..., 1, 0] = 1e-6 * coupled[..., 0, 0]
+    states1 = {**states0, pipe: coupled}
+    x_new = solve_system(fast(states1))
+    assert fast._band is None  # the block path from now on
+    x_old = solve_system(PassAssembler(comps, omega, beta, states0, method="block")(states1))
+    for g in x_old:
+        np.testing.assert_allclose(x_new[g], x_old[g], rtol=0, atol=1e-12 * np.abs(x_old[g]).max())

@@ -49,8 +49,8 @@ VARIABLES: tuple[Variable, ...] = (
              "equivalent linear drag coefficient C_L per node and direction (Paulling eq. 3-4; constant over "
              "omega and wave_direction in random seas)"),
     Variable(_B + "/drag/linear_drag_12", _WB + ("node",), "N*s/m",
-             "normal_1 force per normal_2 velocity of the 3x3 linearized drag at a node (only in a current: "
-             "the 2-D normal drag |v_n| v_n linearized as a whole)"),
+             "normal_1 force per normal_2 velocity of the 3x3 linearized drag at a node (the 2-D normal "
+             "drag |v_n| v_n linearized as a whole)"),
     Variable(_B + "/drag/linear_drag_21", _WB + ("node",), "N*s/m",
              "normal_2 force per normal_1 velocity of that matrix (equal to the 12 entry in a random sea)"),
     Variable(_B + "/drag_damping", _WB + ("dof", "dof_j"), "N*s/m | N*s | N*m*s (by DOF pair)",

@@ -69,11 +69,11 @@ VARIABLES: tuple[Variable, ...] = (
     Variable(_P + "/hinge_rotation", _WB + ("joint", "bending_axis"), "rad/m",
              "relative rotation (lower minus upper) across each joint per unit wave amplitude", "complex"),
     Variable(_P + "/linear_drag", _WB + ("node", "lateral"), "N*s/m",
-             "converged equivalent linear drag coefficient C_L at each node (Paulling eq. 3-4); in a "
-             "current the diagonal (xx, yy) of the 2x2 drag damping"),
+             "converged equivalent linear drag coefficient C_L at each node (Paulling eq. 3-4): the "
+             "diagonal (xx, yy) of the 2x2 drag damping of the 2-D drag (per component with vector_drag off)"),
     Variable(_P + "/linear_drag_xy", _WB + ("node",), "N*s/m",
-             "off-diagonal xy entry of the 2x2 linearized drag damping at each node (only in a current: "
-             "the 2-D drag k |u| u linearized as a whole): x force per y velocity"),
+             "off-diagonal xy entry of the 2x2 linearized drag damping at each node (the 2-D drag "
+             "k |u| u linearized as a whole): x force per y velocity"),
     Variable(_P + "/linear_drag_yx", _WB + ("node",), "N*s/m",
              "off-diagonal yx entry of that matrix: y force per x velocity (equal to xy in a random sea)"),
     Variable(_P + "/bottom_force", _WB + ("dof",), "N/m | N*m/m",

@@ -15,6 +15,13 @@ the block path's, and so is the solution. Where the block path would not use the
 layout (an entry outside the pattern above its round-off bound, a diagonal below half of the
 layout's, a different set of blocks), the pass falls back to the block path, and the assembler
 stays on it.
+
+Entries of a block stack outside the pattern (the round-off couplings of a 2-D drag between DOF
+sets the layout keeps apart) are left out of the band, as the block path's gather leaves them
+out, after the same check per chunk; one difference: the check is on the stack's value and the
+fixed part's value at such an entry each (the block path checks their sum), so an entry that the
+two share may pass up to twice the bound here. Both are below 1e-14 of the diagonals; for the
+drags the fixed part at those entries is zero.
 """
 
 from __future__ import annotations

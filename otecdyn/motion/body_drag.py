@@ -3,10 +3,9 @@
 The hydro stage leaves, per body, drag nodes (strips of its Morison members) with position r_n
 (from the reference point), axis e_n, lateral drag area a_n = C_D,n D dl and axial drag area t_n.
 The drag force at a node is (1/2) rho a |v_n| v_n normal to the axis and (1/2) rho t |v_t| v_t
-along it, v = u_fluid - dx/dt the relative velocity. Each of the three local components (two
-normals, the axis) is linearized on its own with :func:`otecdyn.motion.pipe_morison.linear_drag`
-(regular: (8 / 3 pi) times the amplitude; random: sqrt(8 / pi) times the RMS), giving per node a
-damping matrix D_n = sum_j c_j d_j d_j^t in global axes. On the body's 6 DOF (P_n = the first three
+along it, v = u_fluid - dx/dt the relative velocity. The normal drag is linearized as one 2-D
+drag, the axial on its own (regular: (8 / 3 pi) times the amplitude; random: sqrt(8 / pi) times
+the RMS; below), giving per node a damping matrix D_n in global axes. On the body's 6 DOF (P_n = the first three
 rows of T_p(r_n)):
 
     B_drag = sum_n P_n^t D_n P_n,      F_drag = sum_n P_n^t D_n u_fluid(r_n)

@@ -8,9 +8,9 @@ f = k |u| u (k = (1/2) rho C_D D), replaced by f ~ f_mean + k D v with
 
 :mod:`otecdyn.motion.drag_current` does this per component, exact when U and v lie on one line;
 here the components are coupled (a current damps every direction of the plane: J has |U| on its
-diagonal however small the waves). Used, wherever a drag sees the current, by the pipes (the
-horizontal plane) and the body Morison members (the plane of their normals), the axial drag apart
-(:func:`plane_and_axis`).
+diagonal however small the waves). Used by every drag of the pipes (the horizontal plane) and of
+the body Morison members (the plane of their normals), the axial drag apart
+(:func:`plane_and_axis`), about the current or about U = 0: the same for any choice of the axes.
 
 Random sea (statistical linearization, Atalik & Utku 1976: for a Gaussian v the coefficient
 minimizing E[|f - f_mean - k D v|^2] is the expected Jacobian, Stein's lemma). v ~ N(0, C), C the
@@ -192,6 +192,8 @@ def harmonic_drag_2d(mean, amplitude) -> tuple[np.ndarray, np.ndarray]:
     polarized a takes the sin^2-weighted Jacobian)."""
     U = np.asarray(mean, float)
     a = np.asarray(amplitude, complex)
+    if not np.any(U):  # about zero flow: the arcs and D's axes are known (no search, no 2x2 per node)
+        return _harmonic_still(a)
     U, a = np.broadcast_arrays(U, a)
     U = U.real.astype(float)
     A, B, e1, e2 = _principal(a)
@@ -223,6 +225,56 @@ def harmonic_drag_2d(mean, amplitude) -> tuple[np.ndarray, np.ndarray]:
     return np.where(still[..., None, None], j0, d), np.where(still[..., None], Un[..., None] * U, m)
 
 
+def _harmonic_still(amplitude: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """:func:`harmonic_drag_2d` for U = 0. On u = A e_1 cos theta - B e_2 sin theta, |u| =
+    r = A sqrt(1 - m sin^2 theta), m = 1 - B^2 / A^2, is even about both axes, so D is diagonal in
+    (e_1, e_2) and the mean is zero; with D e_1 = Re F_1 / A, D e_2 = Im F_1 / B,
+
+        D_11 = (1/pi) int_0^{2 pi} r cos^2 = (4 A / pi) (E - J),   D_22 = (1/pi) int r sin^2 = (4 A / pi) J,
+        J = int_0^{pi/2} sin^2 sqrt(1 - m sin^2) = ((1 - m) K(m) + (2 m - 1) E(m)) / (3 m)
+
+    (derived here from int sin^2 / Delta = (K - E) / m and int sin^4 / Delta = ((2 + m) K -
+    2 (1 + m) E) / (3 m^2), K, E the complete elliptic integrals of parameter m). For m <=
+    SERIES_M, where that form cancels, the binomial series of sqrt(1 - m sin^2) term by term.
+    A circular orbit (m = 0): D = A I (|u| u = A u is linear); a straight one (m = 1, and B <=
+    LINEAR_RATIO A): D = (4 A / (3 pi)) (I + e_1 e_1^T), 8 A / (3 pi) along (Paulling eq. 4)."""
+    from scipy.special import ellipe, ellipk
+
+    a = np.asarray(amplitude, complex)
+    A, B, e1, e2 = _principal(a)
+    linear = B <= LINEAR_RATIO * A
+    safe_a = np.where(A > 0, A, 1.0)
+    m = np.where(linear | (A <= 0), 0.5, 1.0 - (B / safe_a) ** 2)      # 0.5: a stand-in where unused
+    big = m > SERIES_M
+    mb = np.where(big, m, 0.5)
+    e_big = ellipe(mb)
+    j_big = ((1.0 - mb) * ellipk(mb) + (2.0 * mb - 1.0) * e_big) / (3.0 * mb)
+    ms = np.where(big, 0.0, m)
+    e_small, j_small = np.zeros_like(ms), np.zeros_like(ms)
+    coef, term = 1.0, np.ones_like(ms)
+    wallis = [np.pi / 2]                                                # int_0^{pi/2} sin^{2n}
+    for k in range(SERIES_TERMS):
+        wallis.append(wallis[-1] * (2 * k + 1) / (2 * k + 2))
+        e_small += coef * term * wallis[k]
+        j_small += coef * term * wallis[k + 1]
+        coef *= (k - 0.5) / (k + 1)                                     # binomial (1/2 choose k+1) (-1)^(k+1)
+        term = term * ms
+    e_m = np.where(big, e_big, e_small)
+    j_m = np.where(big, j_big, j_small)
+    d11 = np.where(linear, 8 * A / (3 * np.pi), 4 * A / np.pi * (e_m - j_m))
+    d22 = np.where(linear, 4 * A / (3 * np.pi), 4 * A / np.pi * j_m)
+    d = d11[..., None, None] * e1[..., :, None] * e1[..., None, :] + d22[..., None, None] * e2[..., :, None] * e2[..., None, :]
+    d = np.where((A <= 0)[..., None, None], 0.0, d)
+    return d, np.zeros(d.shape[:-1])
+
+
+SERIES_M = 0.05
+"""m below which :func:`_harmonic_still` sums the binomial series (the elliptic form loses
+eps / m to cancellation there)."""
+SERIES_TERMS = 14
+"""Terms of that series: the next is below m^14 / 14 < 1e-19 at m = SERIES_M."""
+
+
 def covariance(transfer: np.ndarray, weights: np.ndarray) -> np.ndarray:
     """C = sum over frequencies and headings of weights Re(V V^H) [m^2/s^2], shape [1, 1, ..., 2, 2],
     of a random velocity with transfer functions V = `transfer` [nw, nbeta, ..., 2] and the
@@ -240,8 +292,10 @@ def sea_drag(transfer: np.ndarray, sea, current: np.ndarray) -> tuple[np.ndarray
     wave relative velocity `transfer` [nw, nbeta, ..., 2] per unit amplitude about the steady
     `current` [..., 2] [m/s]."""
     U = np.asarray(current, float)
-    if sea.kind == "random":
-        d, m, _ = gaussian_drag_2d(U, covariance(transfer, sea.weights))
+    if sea.kind == "random":  # the 2 GAUSS_POINTS rule gaussian_drag_2d returns, without its error estimate
+        C = covariance(transfer, sea.weights)
+        U, C = np.broadcast_arrays(U[..., None, :], C)
+        d, m = _gaussian(U[..., 0, :], C, 2 * GAUSS_POINTS)
         return d, m
     amp = np.asarray(sea.amplitude, float)
     amp = amp.reshape(amp.shape + (1,) * (transfer.ndim - amp.ndim)) if amp.ndim else amp

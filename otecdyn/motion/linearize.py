@@ -80,11 +80,16 @@ def relative_change(new: np.ndarray, old: np.ndarray) -> float:
 
     Entries below 1e-6 of the array's largest magnitude are measured against that floor (a
     coefficient that vanishes by symmetry, or a spring at rest, must not stall the loop on
-    round-off: they carry no weight in the solution).
+    round-off: they carry no weight in the solution). The entries of a matrix per node (a real
+    state [.., node, k, k] of 5 dimensions: the 2-D drag's) are measured against the largest of
+    their matrix: an off-diagonal coupling that passes through zero along the pipe or over the
+    frequencies matters as much as the matrix it sits in, not more.
     """
     new = np.asarray(new)
     old = np.asarray(old)
     scale = np.maximum(np.abs(new), np.abs(old))
+    if scale.ndim == 5 and scale.shape[-1] == scale.shape[-2] and not np.iscomplexobj(new):
+        scale = np.broadcast_to(scale.max(axis=(-2, -1), keepdims=True), scale.shape)
     floor = 1e-6 * max(float(scale.max(initial=0.0)), 1e-300)
     return float(np.max(np.abs(new - old) / np.maximum(scale, floor), initial=0.0))
 
@@ -184,9 +189,20 @@ class AndersonMixer:
 
     @staticmethod
     def _signed(states: dict[str, np.ndarray]) -> np.ndarray:
-        """True for the entries of :meth:`_flat` that come from real states."""
-        return np.concatenate([np.zeros(2 * np.size(v), bool) if np.iscomplexobj(v) else np.ones(np.size(v), bool)
-                               for v in states.values()])
+        """True for the entries of :meth:`_flat` whose sign a mixed step must keep: those of real
+        states, but of a matrix per node (a real state [.., node, k, k] of 5 dimensions: the 2-D
+        drag's) only the diagonal, the damping coefficients; its off-diagonal couplings take either
+        sign (and are round-off of zero for a flow along one axis, whose sign flips at random)."""
+        parts = []
+        for v in states.values():
+            v = np.asarray(v)
+            if np.iscomplexobj(v):
+                parts.append(np.zeros(2 * v.size, bool))
+            elif v.ndim == 5 and v.shape[-1] == v.shape[-2]:
+                parts.append(np.broadcast_to(np.eye(v.shape[-1], dtype=bool), v.shape).ravel())
+            else:
+                parts.append(np.ones(v.size, bool))
+        return np.concatenate(parts)
 
     @staticmethod
     def _unflat(vec: np.ndarray, like: dict[str, np.ndarray]) -> dict[str, np.ndarray]:

@@ -69,8 +69,8 @@ class PipeComponent:
         False: no drag (a linear pipe, e.g. for checks).
     current
         The steady current (u_x, u_y) at the nodes [n_nodes, 2] [m/s], or None: the drag is then
-        linearized about it (:mod:`otecdyn.motion.drag_current`) and has a mean part
-        (:meth:`mean_drag_force`).
+        linearized about it (:mod:`otecdyn.motion.drag_vector`; per component,
+        :mod:`otecdyn.motion.drag_current`) and has a mean part (:meth:`mean_drag_force`).
     vector_drag
         True (the default): the drag is the 2-D Morison drag k |u| u in the horizontal plane,
         linearized as a whole about the current, or about zero flow without one

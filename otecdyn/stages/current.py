@@ -1,12 +1,9 @@
 """The deck's `[environment.current]` as a :class:`otecdyn.waves.current.CurrentProfile`, and where
-it runs across the waves (the drag linearization then takes the 2-D form).
+it runs across the waves (:func:`crossing`, for the stage's message).
 
-The drag of a pipe or member is linearized per horizontal (or local) component when the waves
-run along the current or against it, or there is no current (today's form, kept so those decks'
-results do not change). Across the waves the cross-flow term couples the components: a
-continuous pipe then takes the 2-D drag k |u| u linearized as a whole
-(:mod:`otecdyn.motion.drag_vector`), as do segmented pipes and body Morison members in the plane
-normal to their axis; :func:`crossing` tells which.
+The drag of every pipe, segmented pipe and body Morison member is the 2-D drag k |u| u in the
+plane normal to its axis, linearized as a whole about the current there
+(:mod:`otecdyn.motion.drag_vector`); across the waves the cross-flow term couples the components.
 """
 
 from __future__ import annotations

@@ -205,7 +205,7 @@ def write(w, deck, comps, solution, omega, wave_direction, sea, bodies=()) -> No
         state = solution.states.get(pipe.name)
         if state is not None:
             grid = (omega.size, len(wave_direction))
-            if state.ndim == 5:  # a 2x2 drag damping per node (a current across the waves)
+            if state.ndim == 5:  # a 2x2 drag damping per node (the 2-D drag)
                 w.write(f"{g}/linear_drag", np.broadcast_to(np.diagonal(state, 0, -2, -1), grid + state.shape[2:4]))
                 w.write(f"{g}/linear_drag_xy", np.broadcast_to(state[..., 0, 1], grid + state.shape[2:3]))
                 w.write(f"{g}/linear_drag_yx", np.broadcast_to(state[..., 1, 0], grid + state.shape[2:3]))
@@ -309,7 +309,7 @@ def _write_segmented(w, g, pipe, comp: SegmentedPipeComponent, att, solution, om
     state = r["state"]
     if state is not None:
         grid = (omega.size, len(wave_direction)) + state.shape[2:3]
-        if state.ndim == 5:  # a 3x3 drag per node (a current across the waves): its lateral block
+        if state.ndim == 5:  # a 3x3 drag per node (the 2-D lateral drag): its lateral block
             w.write(f"{g}/linear_drag", np.broadcast_to(np.diagonal(state, 0, -2, -1)[..., :2], grid + (2,)))
             w.write(f"{g}/linear_drag_xy", np.broadcast_to(state[..., 0, 1], grid))
             w.write(f"{g}/linear_drag_yx", np.broadcast_to(state[..., 1, 0], grid))
