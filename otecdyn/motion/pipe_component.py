@@ -146,8 +146,9 @@ class PipeComponent:
         _, _, u = self._cache(omega, np.asarray(wave_direction, float))
         c_l = np.asarray(state, float)  # [1 | nw, 1 | nbeta, n_nodes, 2] (or [.., 2, 2]: vector_drag)
         force = np.zeros(u.shape[:-1] + (6,), complex)
-        if c_l.ndim == u.ndim + 1:  # a 2x2 matrix per node
-            force[..., :2] = np.einsum("...ij,...j->...i", c_l, u)
+        if c_l.ndim == u.ndim + 1:  # a 2x2 matrix per node: C_L u by components (einsum's broadcasting is 7x slower)
+            force[..., 0] = c_l[..., 0, 0] * u[..., 0] + c_l[..., 0, 1] * u[..., 1]
+            force[..., 1] = c_l[..., 1, 0] * u[..., 0] + c_l[..., 1, 1] * u[..., 1]
             damp = np.zeros(c_l.shape[:-2] + (6, 6))
             damp[..., :2, :2] = c_l
         else:
