@@ -4,6 +4,7 @@ element mid-lengths and both element ends (issue: mid-length values under-read a
 from __future__ import annotations
 
 import csv
+import io
 from pathlib import Path
 
 import h5py
@@ -30,7 +31,7 @@ def flagship(tmp_path_factory):
 
 def test_pipe_maxima_table_gives_the_largest_of_mid_lengths_and_ends_and_where(flagship):
     out, result = flagship
-    rows = list(csv.DictReader((out / "rotec_fig7.stats.pipe_maxima.csv").open()))
+    rows = list(csv.DictReader(io.StringIO((out / "rotec_fig7.stats.pipe_maxima.csv").read_text())))
     with h5py.File(out / "rotec_fig7.stats.h5") as h5:
         g = h5["pipes/cwp"]
         mid, end = g["bending_moment_rms"][0], g["end_bending_moment_rms"][0]  # heading set 0
