@@ -117,9 +117,7 @@ class BodyDrag:
     def _coefficients(self, omega, wave_direction, sea, x) -> np.ndarray:
         v = self.relative_velocity(omega, wave_direction, x)
         if self.vector_drag:
-            current = self.local_current()
-            still = np.zeros((len(self.position), 3)) if current is None else current
-            return plane_and_axis(v, sea, still, self.quadratic(), (1, 2), 0)[0]
+            return plane_and_axis(v, sea, self.local_current(), self.quadratic(), (1, 2), 0)[0]
         return linear_drag(sea.level(v), self.quadratic(), sea.kind, self.local_current())
 
     def mean_force(self, response) -> np.ndarray:

@@ -103,10 +103,11 @@ def _gaussian(U: np.ndarray, C: np.ndarray, n: int) -> tuple[np.ndarray, np.ndar
     return np.where(zero[..., None, None], 0.0, jac), np.where(zero[..., None], 0.0, mean)
 
 
-def gaussian_drag_2d(mean, covariance) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+def gaussian_drag_2d(mean, covariance, estimate: bool = True) -> tuple[np.ndarray, np.ndarray, np.ndarray | None]:
     """(D, m, err): E[J(u)] [m/s] (..., 2, 2), E[|u| u] [m^2/s^2] (..., 2) and the quadrature's
     error estimate [m/s] (...,) for u = U + v, U = `mean` (..., 2) [m/s], v ~ N(0, C), C =
     `covariance` (..., 2, 2) [m^2/s^2], symmetric positive semi-definite (module docstring).
+    `estimate` False: the 2 GAUSS_POINTS rule alone, err None (the linearization's passes).
 
     Multiply D and m by k = (1/2) rho C_D D [kg/m^2] (or times the tributary length) to get the
     linear damping and the mean drag.
@@ -115,8 +116,10 @@ def gaussian_drag_2d(mean, covariance) -> tuple[np.ndarray, np.ndarray, np.ndarr
     C = np.asarray(covariance, float)
     U, C = np.broadcast_arrays(U[..., None, :], C)
     U = U[..., 0, :]
-    d1, m1 = _gaussian(U, C, GAUSS_POINTS)
     d2, m2 = _gaussian(U, C, 2 * GAUSS_POINTS)
+    if not estimate:
+        return d2, m2, None
+    d1, m1 = _gaussian(U, C, GAUSS_POINTS)
     err = np.maximum(np.abs(d2 - d1).max(axis=(-2, -1)),
                      np.abs(m2 - m1).max(axis=-1) / np.maximum(np.sqrt(np.einsum("...i,...i->...", U, U)
                                                                          + np.trace(C, axis1=-2, axis2=-1)), 1e-300))
@@ -286,37 +289,41 @@ def covariance(transfer: np.ndarray, weights: np.ndarray) -> np.ndarray:
     return 0.5 * (c + np.swapaxes(c, -1, -2))[None, None]
 
 
-def sea_drag(transfer: np.ndarray, sea, current: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+def _steady(current, transfer: np.ndarray) -> np.ndarray:
+    """The steady flow [..., k] [m/s] of a drag: `current`, or zero (None: no current) of the nodes of
+    `transfer` [nw, nbeta, ..., k]."""
+    return np.zeros(transfer.shape[2:]) if current is None else np.asarray(current, float)
+
+
+def sea_drag(transfer: np.ndarray, sea, current: np.ndarray | None) -> tuple[np.ndarray, np.ndarray]:
     """(D, m) of :func:`gaussian_drag_2d` (random `sea`: shapes [1, 1, ..., 2, 2] and [1, 1, ..., 2])
     or :func:`harmonic_drag_2d` (regular: per frequency and heading, [nw, nbeta, ...]) for the
     wave relative velocity `transfer` [nw, nbeta, ..., 2] per unit amplitude about the steady
-    `current` [..., 2] [m/s]."""
-    U = np.asarray(current, float)
-    if sea.kind == "random":  # the 2 GAUSS_POINTS rule gaussian_drag_2d returns, without its error estimate
-        C = covariance(transfer, sea.weights)
-        U, C = np.broadcast_arrays(U[..., None, :], C)
-        d, m = _gaussian(U[..., 0, :], C, 2 * GAUSS_POINTS)
+    `current` [..., 2] [m/s] (None: about zero flow)."""
+    U = _steady(current, transfer)
+    if sea.kind == "random":
+        d, m, _ = gaussian_drag_2d(U, covariance(transfer, sea.weights), estimate=False)
         return d, m
     amp = np.asarray(sea.amplitude, float)
     amp = amp.reshape(amp.shape + (1,) * (transfer.ndim - amp.ndim)) if amp.ndim else amp
     return harmonic_drag_2d(U, amp * transfer)
 
 
-def plane_and_axis(transfer: np.ndarray, sea, current: np.ndarray, quadratic: np.ndarray,
+def plane_and_axis(transfer: np.ndarray, sea, current: np.ndarray | None, quadratic: np.ndarray,
                    plane: tuple[int, int], axis: int) -> tuple[np.ndarray, np.ndarray]:
     """(C_L, f_mean): the 3x3 linear drag [N s/m] (.., n, 3, 3) and the mean drag [N] (.., n, 3)
     of a drag with a 2-D part k_n |u_n| u_n in the components `plane` (normal to a member) and a
     1-D part k_t u_t |u_t| along `axis` (:func:`otecdyn.motion.drag_current.drag_about_current`).
 
     `transfer` [nw, nbeta, n, 3] the wave relative velocity per unit amplitude, `current` [n, 3]
-    [m/s] and `quadratic` [n, 3] [kg/m] (k per component; the two `plane` entries equal), in the
-    same axes.
+    [m/s] (None: zero flow) and `quadratic` [n, 3] [kg/m] (k per component; the two `plane`
+    entries equal), in the same axes.
     """
     from otecdyn.motion.drag_current import drag_about_current
 
     p = list(plane)
     q = np.asarray(quadratic, float)
-    U = np.asarray(current, float)
+    U = _steady(current, transfer)
     d2, m2 = sea_drag(transfer[..., p], sea, U[..., p])
     c1, m1 = drag_about_current(sea.level(transfer[..., axis]), U[..., axis], sea.kind)
     lead = np.broadcast_shapes(d2.shape[:-2], np.shape(c1))

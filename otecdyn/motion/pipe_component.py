@@ -182,14 +182,10 @@ class PipeComponent:
 
     def _coefficients(self, v_rel: np.ndarray, sea: Sea) -> np.ndarray:
         if self.vector_drag:
-            d, _ = vector_drag(v_rel, sea, self._current_or_still())
+            d, _ = vector_drag(v_rel, sea, self.current)
             return drag_per_velocity(self.model)[:, None, None] * d
         level = sea.level(v_rel)
         return linear_drag(level, drag_per_velocity(self.model)[:, None], sea.kind, self.current)
-
-    def _current_or_still(self) -> np.ndarray:
-        """The current at the nodes [n_nodes, 2] [m/s], zero without one."""
-        return np.zeros((self.model.n_nodes, 2)) if self.current is None else np.asarray(self.current, float)
 
     def relative_velocity(self, response: Response) -> np.ndarray:
         """Wave part of the relative velocity u - dx/dt at the nodes [nw, nbeta, n_nodes, 2] (transfer functions)."""

@@ -189,8 +189,7 @@ class SegmentedPipeComponent:
     def _coefficients(self, v_rel: np.ndarray, sea: Sea) -> np.ndarray:
         quad = self.__dict__["_fixed"][5]
         if self.vector_drag:
-            still = np.zeros((self.model.fluid.n_nodes, 3))
-            return plane_and_axis(v_rel, sea, still if self.current is None else self._current3(), quad, (0, 1), 2)[0]
+            return plane_and_axis(v_rel, sea, self._current3(), quad, (0, 1), 2)[0]
         return linear_drag(sea.level(v_rel), quad, sea.kind, self._current3())
 
     def _current3(self) -> np.ndarray | None:
