@@ -116,15 +116,6 @@ class BandPass:
                                      new_of[self.offs[key[1]] + co[keep]]))
         self.checked = frozenset(touched)
 
-    def _band_pos(self, rows: np.ndarray, cols: np.ndarray) -> np.ndarray:
-        """Flat positions in one system's band of original DOF indices (rows, cols)."""
-        i, j = self.new_of[rows], self.new_of[cols]
-        lay = self.layout
-        d = lay.kl + lay.ku + i - j
-        if np.any((d < lay.kl) | (d >= self.ldab)):  # outside the band
-            return None  # type: ignore[return-value]
-        return j * self.ldab + d
-
     # -- one pass --------------------------------------------------------------------------
     def updates(self, parts: list[tuple[str, Blocks | BlockStack]]) -> tuple[list, list, int, set, list] | None:
         """The state contributions as band updates (positions, values [1 | nw, 1 | nz, k]) and force
@@ -231,8 +222,8 @@ class BandPass:
                 if np.any(z[:, :, offs[p]:offs[p + 1], offs[q]:offs[q + 1]]):
                     touched.add((blocks[p], blocks[q]))
         rows, cols = np.nonzero(np.any(z != 0, axis=(0, 1)))
-        pos = self._band_pos(idx[rows], idx[cols])
-        if pos is None or not np.all(self.pattern[pos]):
+        pos, inside = self._pattern_pos(idx[rows], idx[cols])
+        if not np.all(inside):
             return None
         return pos, z[:, :, rows, cols]
 
