@@ -75,6 +75,13 @@ class MotionSolution:
         return True
 
 
+def node_matrices(state: np.ndarray) -> bool:
+    """Whether a state is a real matrix per node, [.., node, k, k] of 5 dimensions (the 2-D drag's):
+    its entries are measured and mixed as a matrix (:func:`relative_change`, the sign guard of
+    :class:`AndersonMixer`)."""
+    return state.ndim == 5 and state.shape[-1] == state.shape[-2] and not np.iscomplexobj(state)
+
+
 def relative_change(new: np.ndarray, old: np.ndarray) -> float:
     """max |new - old| / max(|new|, |old|) elementwise, over the entries that matter.
 
@@ -88,7 +95,7 @@ def relative_change(new: np.ndarray, old: np.ndarray) -> float:
     new = np.asarray(new)
     old = np.asarray(old)
     scale = np.maximum(np.abs(new), np.abs(old))
-    if scale.ndim == 5 and scale.shape[-1] == scale.shape[-2] and not np.iscomplexobj(new):
+    if node_matrices(new):
         scale = np.broadcast_to(scale.max(axis=(-2, -1), keepdims=True), scale.shape)
     floor = 1e-6 * max(float(scale.max(initial=0.0)), 1e-300)
     return float(np.max(np.abs(new - old) / np.maximum(scale, floor), initial=0.0))
@@ -198,7 +205,7 @@ class AndersonMixer:
             v = np.asarray(v)
             if np.iscomplexobj(v):
                 parts.append(np.zeros(2 * v.size, bool))
-            elif v.ndim == 5 and v.shape[-1] == v.shape[-2]:
+            elif node_matrices(v):
                 parts.append(np.broadcast_to(np.eye(v.shape[-1], dtype=bool), v.shape).ravel())
             else:
                 parts.append(np.ones(v.size, bool))
