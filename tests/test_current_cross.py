@@ -165,16 +165,23 @@ def test_regular_flow_on_one_line_gives_the_1d_harmonic_closed_forms(U):
     assert abs(e @ d @ e - c) < 1e-10 * scale and abs(e @ m - mean) < 1e-10 * scale**2
     # across (the rule of a linearly polarized wave): (1/pi) int |u| sin^2 theta, by quad
     n = np.array([-e[1], e[0]])
-    across = quad(lambda t: abs(U + A * np.cos(t)) * np.sin(t) ** 2, 0, 2 * np.pi, limit=200, epsabs=1e-13)[0] / np.pi
+    # split at the kinks, where the flow reverses (cos t = -U / A): quad is then exact to ~1e-14
+    kinks = [np.arccos(-U / A), 2 * np.pi - np.arccos(-U / A)] if abs(U) < A else []
+    across = quad(lambda t: abs(U + A * np.cos(t)) * np.sin(t) ** 2, 0, 2 * np.pi, points=kinks or None, limit=200,
+                  epsabs=1e-13)[0] / np.pi
     assert abs(n @ d @ n - across) < 1e-10 * scale and abs(n @ d @ e) < 1e-10 * scale
 
 
 def test_the_linear_polarization_rule_is_the_limit_of_the_elliptic_one():
     U = np.array([0.3, 0.4])
     d0, _ = harmonic_drag_2d(U, np.array([1.0, 0.0j]))
+    diff = {}
     for b in (1e-2, 1e-3):
         d, _ = harmonic_drag_2d(U, np.array([1.0, 1j * b]))
-        assert np.abs(d - d0).max() < 2 * b  # first order in B / A
+        diff[b] = np.abs(d - d0).max()
+        assert diff[b] < 2 * b  # first order in B / A at most
+    # here |u| >= 0.4 keeps the cycle smooth and b -> -b is time reversal (D even in b): second order
+    assert 0.5 < diff[1e-2] / (100 * diff[1e-3]) < 2
 
 
 @pytest.mark.filterwarnings("ignore::scipy.integrate.IntegrationWarning")  # quad asked for 1e-14 near a kink
@@ -296,7 +303,7 @@ def test_regular_waves_across_the_current_run_with_a_matrix_per_frequency(tmp_pa
         speed = np.linalg.norm(u, axis=-1)
         drag = p["mean_drag"][()]
         ratio = drag[:, 1][speed > 0] / (speed * u[:, 1])[speed > 0]  # k l per node: positive, finite
-        assert np.all(ratio > 0) and np.abs(drag[:, 0]).max() < 1e-12 * drag[:, 1].max()
+        assert np.all(np.isfinite(ratio) & (ratio > 0)) and np.abs(drag[:, 0]).max() < 1e-12 * drag[:, 1].max()
         assert p["mean_deflection"][-1, 1] > 1.0
 
 

@@ -58,12 +58,14 @@ def test_the_riser_answers_a_sea_at_45_deg_as_one_along_x(tmp_path, regular):
     scale = np.abs(along_0).max()
     assert np.abs(across_0).max() <= 1e-12 * scale
     assert np.abs(across_45).max() <= 1e-9 * scale  # rounding of cos 45 deg, sin 45 deg, through the solve
-    np.testing.assert_allclose(along_45, along_0, rtol=0, atol=1e-6 * scale)
+    # 100 x TOLERANCE / (1 - contraction): both solves stop near one fixed point
+    np.testing.assert_allclose(along_45, along_0, rtol=0, atol=1e-8 * scale)
 
 
 def test_the_per_component_form_is_not_rotation_invariant(tmp_path, monkeypatch):
     """The same comparison with every drag linearized per component: the answers differ by more than
-    a percent (the riser moved 7.5 % more at 45 deg), so the check above is not vacuous."""
+    a percent (this coarse riser about 18 % in RMS; the sample deck's 7.5 % more in its largest RMS
+    deflection), so the check above is not vacuous."""
     import otecdyn.stages.motion as motion
 
     real = motion._check_current

@@ -84,7 +84,7 @@ def test_the_mean_position_loop_not_converging_exits_1(tmp_path):
     assert "Traceback" not in res.stderr
 
 
-def test_a_current_across_the_waves_offsets_the_moored_semisub_toward_it(tmp_path):
+def test_a_current_across_the_waves_offsets_the_moored_semisub_toward_it(tmp_path, run):
     """The current turned to +y (across the head sea): the Morison members take the 2-D normal drag
     (otecdyn.motion.drag_vector); the mean offset has a sway toward the current, the surge of the
     wind and the waves' mean drag alone (smaller than with the current along them)."""
@@ -99,14 +99,17 @@ def test_a_current_across_the_waves_offsets_the_moored_semisub_toward_it(tmp_pat
         drag = b["mean_drag_force"][()]
     assert x[1] > 0.1 and drag[1] > 0  # sway toward +y, pushed by the current's mean drag
     assert abs(drag[0]) < abs(drag[1])  # the current's share is across; along x only the waves'
+    with h5py.File(run / "semisub_moored_current.motion.h5") as f:
+        along = f["/bodies/semisub/mean_offset"][()]
+    assert abs(x[0]) < abs(along[0])  # the surge, without the current's share: smaller
 
 
 def test_members_in_a_current_along_the_waves_take_the_2d_drag(run):
     """The semisubmersible's members see the waves' vertical velocity in their normal plane, which
     the current along the waves does not share: the per-component form would linearize that
     component about zero flow, though J = |u| I + u u^T / |u| has |U| on its diagonal however small
-    the waves. So the stage takes the 2-D form wherever a drag sees the current (its off-diagonal
-    normal-plane rows are written)."""
+    the waves. So every drag takes the 2-D form (checked here: its off-diagonal normal-plane rows
+    are written; the closed forms are in tests/test_motion_body_drag.py)."""
     with h5py.File(run / "semisub_moored_current.motion.h5") as f:
         g = f["/bodies/semisub/drag"]
         assert "linear_drag_12" in g and "linear_drag_21" in g

@@ -378,7 +378,8 @@ def test_departure_angle_target_gives_the_touchdown_catenarys_tension():
     eq. 8.7-8.8, as the pay-out test): with H = T, a = T / w, the suspended length from the top is
     sqrt(h^2 + 2 h a), and the first link's chord lies along the tangent at its midpoint, l/2 below
     the top, of slope (sqrt(h^2 + 2 h a) - l/2) / a = tan(-theta*). The link model's discretization
-    error is O((l / a)^2) = 4.6e-3 here (l = 27 m, a = 400 m): the bound."""
+    error is O((l / a)^2), 2.9e-3 here (l = 27 m, a ~ 505 m at the solved tension), taken as the
+    bound with a unit constant (measured 4.9e-4 at 20 links; 0.3-0.5 of the bound at 10 and 40)."""
     from dataclasses import replace
 
     from scipy.optimize import brentq
