@@ -87,9 +87,15 @@ def test_workers_draw_the_figures_the_main_process_draws(tmp_path):
     assert rerun.returncode == 0 and not rerun.stderr, "figures listed and intact: the stage is up to date"
 
 
+# The command with the workers' watch on their parent slowed to an hour: only the main process
+# stopping them (PlotPool.terminate) can end them within a test's patience.
+_NO_PARENT_WATCH = ("import sys; from otecdyn.cli import main; import otecdyn.plots.pool as pool; "
+                    "pool.PARENT_POLL = 3600.0; main(sys.argv[1:])")
+
+
 def test_an_interrupt_stops_the_workers_and_keeps_earlier_disc_files(tmp_path):
     env = {**os.environ, "OTECDYN_PLOT_WORKERS": "2", "PYTHONPATH": str(ROOT)}
-    proc = subprocess.Popen([sys.executable, "-m", "otecdyn", "run", str(DECKS / "rotec_fig7.toml"), "-o",
+    proc = subprocess.Popen([sys.executable, "-c", _NO_PARENT_WATCH, "run", str(DECKS / "rotec_fig7.toml"), "-o",
                              str(tmp_path), "--force"], env=env, stderr=subprocess.PIPE, text=True,
                             start_new_session=True)
     try:
@@ -97,31 +103,27 @@ def test_an_interrupt_stops_the_workers_and_keeps_earlier_disc_files(tmp_path):
             if line.startswith("motion: running"):
                 break
         os.killpg(proc.pid, signal.SIGINT)  # as Ctrl-C: to every process of the group
-        proc.stderr.read()
+        # not reading stderr to its end: a worker left alive would hold it open
         assert proc.wait(timeout=120) == 130
+        assert _group_gone(proc.pid, 30.0), "a plot worker outlived the interrupted run"
     finally:
-        if proc.poll() is None:
+        if not _group_gone(proc.pid, 0.0):
             os.killpg(proc.pid, signal.SIGKILL)
-    deadline = time.monotonic() + 10.0
-    while True:  # the workers are gone (killed, not left drawing)
-        try:
-            os.killpg(proc.pid, 0)
-        except ProcessLookupError:
-            break
-        assert time.monotonic() < deadline, "a plot worker outlived the interrupted run"
-        time.sleep(0.1)
+        proc.stderr.close()
     assert (tmp_path / "rotec_fig7.hydro.h5").is_file()
 
 
 def _group_gone(pgid: int, seconds: float) -> bool:
+    """Whether every process of the group has ended, within `seconds` (looked at least once)."""
     deadline = time.monotonic() + seconds
-    while time.monotonic() < deadline:
+    while True:
         try:
             os.killpg(pgid, 0)
         except ProcessLookupError:
             return True
+        if time.monotonic() >= deadline:
+            return False
         time.sleep(0.1)
-    return False
 
 
 def test_workers_exit_when_the_main_process_is_killed(tmp_path):
