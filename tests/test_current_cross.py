@@ -219,15 +219,18 @@ def _coarse(text: str) -> str:
     return re.sub(r"(omega\s*=\s*\{[^}]*count\s*=\s*)\d+", r"\g<1>16", text)
 
 
+def _motion_of(text: str, name: str, out: Path) -> Path:
+    """The motion disc file of a deck text (16 frequencies), run through hydro and motion."""
+    deck = parse_deck(_coarse(text), name, DECKS)
+    ctx = StageContext(deck, out, quiet=True, plots=False)
+    return [run_stage(ctx, s) for s in needed_stages(deck) if s in ("hydro", "motion")][-1]
+
+
 def _motion(name, out, tight=False):
-    path = DECKS / f"{name}.toml"
-    text = _coarse(path.read_text())
+    text = (DECKS / f"{name}.toml").read_text()
     if tight:  # converge the linearization to round-off, so two paths to one fixed point agree
         text = re.sub(r"tolerance = 1e-3", "tolerance = 1e-9\nmax_iterations = 200", text)
-    deck = parse_deck(text, path.name, path.parent)
-    ctx = StageContext(deck, out, quiet=True, plots=False)
-    files = [run_stage(ctx, s) for s in needed_stages(deck) if s in ("hydro", "motion")]
-    return files[-1]
+    return _motion_of(text, f"{name}.toml", out)
 
 
 @pytest.fixture(scope="module")
@@ -292,9 +295,7 @@ def test_regular_waves_across_the_current_run_with_a_matrix_per_frequency(tmp_pa
     text = (DECKS / "rotec_fig7_cross_current.toml").read_text()
     i, j = text.index("[waves]"), text.index("[analysis]")
     text = text[:i] + '[waves]\nkind = "regular"\nheights = [29.0]\nperiods = [18.0]\ndirections_deg = [180.0]\n\n' + text[j:]
-    deck = parse_deck(_coarse(text), "cross_regular.toml", DECKS)
-    ctx = StageContext(deck, tmp_path, quiet=True, plots=False)
-    path = [run_stage(ctx, s) for s in needed_stages(deck) if s in ("hydro", "motion")][-1]
+    path = _motion_of(text, "cross_regular.toml", tmp_path)
     with h5py.File(path) as f:
         p = f["/pipes/cwp"]
         c = p["linear_drag"][()]
@@ -310,9 +311,7 @@ def test_regular_waves_across_the_current_run_with_a_matrix_per_frequency(tmp_pa
 def test_a_segmented_pipe_in_a_current_across_the_waves_deflects_toward_it(tmp_path):
     text = (DECKS / "segpip_fig9.toml").read_text().replace(
         "[analysis]\n", '[environment.current]\nkind = "uniform"\nspeed = 1.0\ndirection_deg = 90.0\n\n[analysis]\n', 1)
-    deck = parse_deck(_coarse(text), "segpip_cross.toml", DECKS)
-    ctx = StageContext(deck, tmp_path, quiet=True, plots=False)
-    path = [run_stage(ctx, s) for s in needed_stages(deck) if s in ("hydro", "motion")][-1]
+    path = _motion_of(text, "segpip_cross.toml", tmp_path)
     with h5py.File(path) as f:
         p = f["/pipes/cwp"]
         mean = p["mean_deflection"][()]
